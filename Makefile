@@ -10,7 +10,7 @@ ZIP        := $(BUILD)/corrode-$(VERSION).zip
 CMAKE_ARGS := -DPython3_EXECUTABLE=$(PYTHON) -DCMAKE_BUILD_TYPE=RelWithDebInfo
 
 .PHONY: all deps build package test test-native test-python test-asan test-blender test-ui \
-        test-blender43 demo bench clean
+        test-gltf test-blender43 demo bench bench-blender fuzz clean
 
 all: build
 
@@ -27,9 +27,10 @@ build: deps $(BUILD)/CMakeCache.txt
 package: build
 
 # Every suite: native (GoogleTest), Python without bpy, the same under sanitizers, Blender 3.4
-# headless and in its real UI under Xvfb, then Blender 4.3 in a Debian 13 root.
+# headless and in its real UI under Xvfb, a glTF exported from baked maps through the Khronos
+# validator, then Blender 4.3 in a Debian 13 root.
 test: build
-	$(MAKE) test-native test-python test-asan test-blender test-ui test-blender43
+	$(MAKE) test-native test-python test-asan test-blender test-ui test-gltf test-blender43
 
 test-native:
 	cd $(BUILD) && ctest --output-on-failure -j$(JOBS)
@@ -52,6 +53,9 @@ test-blender: build
 test-ui: build
 	tests/blender/ui/run_ui.sh $(BLENDER) $(ZIP) $(BUILD)/test-ui
 
+test-gltf: build
+	tests/gltf/run.sh $(BLENDER) $(ZIP) $(BUILD)/test-gltf
+
 test-blender43:
 	tests/blender43/run.sh
 
@@ -59,9 +63,22 @@ demo: build
 	demo/run_demo.sh $(BLENDER) $(BUILD)/addon/corrode $(BUILD)/demo
 
 bench: deps $(BUILD)/CMakeCache.txt
-	cmake --build $(BUILD) -j$(JOBS) --target corrode_bench corrode_bench_atmospheric
+	cmake --build $(BUILD) -j$(JOBS) --target corrode_bench corrode_bench_atmospheric corrode_bench_bake
 	$(BUILD)/tests/bench/corrode_bench --json $(BUILD)/bench.json
 	$(BUILD)/tests/bench/corrode_bench_atmospheric --json $(BUILD)/bench_atmospheric.json
+	$(BUILD)/tests/bench/corrode_bench_bake --json $(BUILD)/bench_bake.json
+	$(MAKE) bench-blender
+
+# The native bake against Cycles' EMIT/NORMAL bakes of the same channels, in one Blender run.
+bench-blender: build
+	$(BLENDER) -b --factory-startup --python-exit-code 1 -P tests/bench/bench_bake_blender.py -- \
+	  --addon $(BUILD)/addon --resolution 4096 --json $(BUILD)/bench_bake_blender.json
+
+# libFuzzer targets (clang, ASan+UBSan) of mesh ingest, validation, fields, both models and the
+# bakers, FUZZ_SECONDS each (tests/fuzz/README.md).
+FUZZ_SECONDS ?= 600
+fuzz: deps
+	tests/fuzz/run.sh $(FUZZ_SECONDS)
 
 clean:
 	rm -rf $(BUILD) $(ASAN_BUILD)

@@ -2,9 +2,9 @@
 Corrode Rust material (Cycles, no denoising: Debian's Blender is built without OpenImageDenoise)
 into OUT_DIR/atmospheric_<object>.png, and prints each run's report.
 
-The Corrode Rust material shows colour, roughness and metallic per vertex, but neither the texel
-detail of the run nor its holes, so each object gets a copy of it that adds both from the run's
-texel map "Corrode Maps <object> loss" (see with_maps).
+Each object shows the Corrode Rust material on the maps baked from its run's texel maps (batch
+--bake): colour, roughness and metallic per texel, the loss as a tangent-space normal map, the
+holes through the opacity map.
 
     blender -b atmospheric.blend -P demo/render_atmospheric.py -- OUT_DIR
 """
@@ -16,9 +16,6 @@ import bpy
 
 SHOTS = (("Bolt", "Camera Bolt"), ("Pipe", "Camera Pipe"), ("Sheet", "Camera Sheet"))
 REPORT_KEY = "atmospheric_report"
-# The loss is a fraction of a millimetre: shown four times as deep, the grain the walk leaves reads at
-# the demo's distance.
-BUMP_SCALE = 4.0
 
 
 def setup_render(scene):
@@ -38,54 +35,9 @@ def setup_render(scene):
 
 def rust_material(obj):
     material = obj.material_slots[0].material if obj.material_slots else None
-    if material is None or not material.get("corrode_rust"):
-        raise SystemExit(f"render_atmospheric: '{obj.name}' does not show the Corrode Rust material")
+    if material is None or material.get("corrode_rust_baked") != obj.name:
+        raise SystemExit(f"render_atmospheric: '{obj.name}' does not show its baked Corrode Rust material")
     return material
-
-
-def with_maps(obj, material, holes):
-    """A copy of the Corrode Rust material for `obj` that also reads the run's texel loss map
-    (loss, hole, coverage, age) by the UV map: the surface sinks by the metal lost (Cycles bump
-    from the material displacement, so the rust's grain shows) and, with holes, it is
-    see-through where the metal is gone."""
-    image = obj.corrode.maps_loss
-    if image is None:
-        raise SystemExit(f"render_atmospheric: '{obj.name}' has no loss map")
-    copy = material.copy()
-    copy.name = f"{material.name} + maps {obj.name}"
-    del copy["corrode_rust"]  # the add-on must not take the copy for its own material
-    tree = copy.node_tree
-    nodes, links = tree.nodes, tree.links
-    output = nodes["Corrode Output"]
-    coords = nodes.new("ShaderNodeUVMap")
-    coords.uv_map = obj.data.uv_layers.active.name
-    texture = nodes.new("ShaderNodeTexImage")
-    texture.image = image
-    texture.interpolation = 'Linear'  # round holes from the texel squares, cut at one half
-    links.new(coords.outputs["UV"], texture.inputs["Vector"])
-    split = nodes.new("ShaderNodeSeparateRGB")
-    links.new(texture.outputs["Color"], split.inputs["Image"])
-    sink = nodes.new("ShaderNodeDisplacement")
-    sink.inputs["Midlevel"].default_value = 0.0
-    sink.inputs["Scale"].default_value = -BUMP_SCALE  # loss in metres, into the surface
-    links.new(split.outputs["R"], sink.inputs["Height"])
-    links.new(sink.outputs["Displacement"], output.inputs["Displacement"])
-    if holes:
-        surface = output.inputs["Surface"].links[0].from_socket
-        cut = nodes.new("ShaderNodeMath")
-        cut.operation = 'GREATER_THAN'
-        cut.inputs[1].default_value = 0.5
-        links.new(split.outputs["G"], cut.inputs[0])
-        mix = nodes.new("ShaderNodeMixShader")
-        clear = nodes.new("ShaderNodeBsdfTransparent")
-        links.new(cut.outputs["Value"], mix.inputs["Fac"])
-        links.new(surface, mix.inputs[1])
-        links.new(clear.outputs["BSDF"], mix.inputs[2])
-        links.new(mix.outputs["Shader"], output.inputs["Surface"])
-    copy.cycles.displacement_method = 'BUMP'
-    for slot in obj.material_slots:
-        slot.material = copy
-    return copy
 
 
 def print_report(obj):
@@ -108,9 +60,8 @@ def main(out_dir):
     setup_render(scene)
     for name, camera in SHOTS:
         obj = bpy.data.objects[name]
-        material = rust_material(obj)
-        report = print_report(obj)
-        with_maps(obj, material, holes=report["holes"] > 0)
+        rust_material(obj)
+        print_report(obj)
         scene.camera = bpy.data.objects[camera]
         scene.render.filepath = os.path.join(out_dir, f"atmospheric_{name.lower()}.png")
         bpy.ops.render.render(write_still=True)

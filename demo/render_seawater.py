@@ -1,5 +1,5 @@
-"""Renders the chain rusted by the seawater model with the Corrode Rust material (Cycles, no
-denoising: Debian's Blender is built without OpenImageDenoise) into OUT.png.
+"""Renders the chain rusted by the seawater model with the Corrode Rust material on its baked maps
+(Cycles, no denoising: Debian's Blender is built without OpenImageDenoise) into OUT.png.
 
     blender -b seawater.blend -P demo/render_seawater.py -- OUT.png
 """
@@ -21,8 +21,8 @@ def main(out_path):
     scene.render.image_settings.file_format = "PNG"
     chain = bpy.data.objects["Chain"]
     material = chain.material_slots[0].material if chain.material_slots else None
-    if material is None or not material.get("corrode_rust"):
-        raise SystemExit("render_seawater: the chain does not show the Corrode Rust material")
+    if material is None or material.get("corrode_rust_baked") != chain.name:
+        raise SystemExit("render_seawater: the chain does not show its baked Corrode Rust material")
     scene.render.filepath = out_path
     bpy.ops.render.render(write_still=True)
 

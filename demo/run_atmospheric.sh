@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The atmospheric part of make demo (seed 001): builds three steel objects in air, rusts each
-# headless through Corrode's batch command line, renders them with the Corrode Rust material
-# and puts the three side by side in OUT/atmospheric.png:
+# headless through Corrode's batch command line, bakes each one's maps into OUT/maps/, renders
+# them with the Corrode Rust material on those maps and puts the three side by side in
+# OUT/atmospheric.png:
 #   a bolt on a stainless plate, 10 years in C4 (galvanic couple);
 #   a pipe through a concrete wall, 10 years in C4 (differential aeration by the wall);
 #   a 0.5 mm sheet, 12 years at seed 001 Table 3's "high", pitting, rusted through.
@@ -19,7 +20,8 @@ scene="$OUT/atmospheric_scene.blend" rusted="$OUT/atmospheric_rusted.blend"
 batch() {  # batch FILE ARGS...: one atmospheric run through the add-on's batch command line
   local file=$1; shift
   "$BLENDER" -b "$file" --addons corrode --python-exit-code 1 -P "$ADDON_DIR/batch.py" -- \
-    --simulate atmospheric --show-rust "$@" | grep '^corrode batch'
+    --simulate atmospheric --bake "$OUT/maps" --bake-resolution 1024 --bake-formats exr,png "$@" \
+    | grep '^corrode batch'
 }
 
 "$BLENDER" -b --factory-startup --addons corrode --python-exit-code 1 \

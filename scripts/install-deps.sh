@@ -5,16 +5,21 @@
 set -euo pipefail
 PACKAGES=(
   cmake make g++ pkg-config
-  libembree-dev libopenmesh-dev libopenexr-dev libtbb-dev pybind11-dev libgtest-dev
+  libembree-dev libopenmesh-dev libopenexr-dev libpng-dev libtbb-dev pybind11-dev libgtest-dev
   python3-dev python3-numpy python3-pytest
   blender xvfb xauth
   debootstrap
   openexr openimageio-tools imagemagick
+  clang
 )
 missing=()
 for p in "${PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
+# Node.js and npm run the Khronos glTF validator (tests/gltf); any Node.js 18+ on PATH will do.
+if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
+  missing+=(nodejs npm)
+fi
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps: all ${#PACKAGES[@]} packages present"
   exit 0

@@ -8,7 +8,8 @@ a .blend, headless.
         [--crack-trigger-deviations X] [--seeds-by-index] \\
         [--years Y] [--corrosivity CLASS] [--thickness M] [--start-points N] \\
         [--mode {uniform,pitting}] [--pitting-factor F] [--resolution R] [--partners NAME ...] \\
-        [--show-rust] \\
+        [--show-rust] [--uv-create] [--bake DIR] [--bake-resolution R] [--bake-margin M] \\
+        [--bake-formats exr,png] [--bake-preset {gltf,unreal,unity}] [--bake-material {render,export}] \\
         [--current DX DY DZ INTENSITY SPREAD]... [--up {+Z,-Z,+Y,-Y,+X,-X}] \\
         [--salt-scale M] [--curvature-radius M] [--max-accessibility M] [--no-occluders] \\
         [--preview FIELD] [--save OUT.blend]
@@ -50,6 +51,15 @@ a .blend, headless.
 --partners NAME ...
                 mesh objects in contact (galvanic couples); replaces the objects' own partners
 --show-rust     show the Corrode Rust material (rust_color, rust_roughness, rust_metallic)
+--uv-create     give objects without a UV map one first (corrode.uv_create: Smart UV Project
+                with an island margin), as --simulate atmospheric and --bake need
+--bake DIR      bake each object's rust into maps in DIR (corrode.bake: <object>_rust.exr with
+                every layer, base colour, roughness, metallic, normal, height, opacity; names
+                made safe) and show the baked Corrode Rust material; --bake-resolution R
+                (texels per side, default the object's setting), --bake-margin M (texels),
+                --bake-formats exr,png (default both), --bake-preset gltf|unreal|unity (packed
+                maps for an engine), --bake-material render|export (the Corrode Rust material
+                with Time playback, or a plain Principled BSDF that glTF/FBX exporters read)
 --seed N        seed of the salt noise, sample jitter and the seawater model
 --current ...   an ocean current: direction the water flows to (world space), intensity, spread
                 (half-angle in degrees); repeat for several; replaces the objects' own currents
@@ -82,6 +92,8 @@ CORROSIVITY_CLASSES = {"c1": 'C1', "c2": 'C2', "c3": 'C3', "c4": 'C4', "c5": 'C5
                        "very-high": 'VERY_HIGH'}
 ATMOSPHERIC_MODES = {"uniform": 'UNIFORM', "pitting": 'PITTING'}
 FREQUENCIES = ("1", "1/2", "1/3")
+BAKE_PRESETS = ("gltf", "unreal", "unity")
+BAKE_FORMATS = ("exr", "png")
 UP_CHOICES = {"+Z": 'POS_Z', "-Z": 'NEG_Z', "+Y": 'POS_Y', "-Y": 'NEG_Y', "+X": 'POS_X', "-X": 'NEG_X'}
 
 
@@ -119,6 +131,13 @@ def build_parser():
     parser.add_argument("--resolution", type=int, metavar="R")
     parser.add_argument("--partners", nargs="+", metavar="NAME")
     parser.add_argument("--show-rust", action="store_true")
+    parser.add_argument("--uv-create", action="store_true")
+    parser.add_argument("--bake", metavar="DIR")
+    parser.add_argument("--bake-resolution", type=int, metavar="R")
+    parser.add_argument("--bake-margin", type=int, metavar="M")
+    parser.add_argument("--bake-formats", metavar="exr,png")
+    parser.add_argument("--bake-preset", choices=BAKE_PRESETS)
+    parser.add_argument("--bake-material", choices=("render", "export"))
     parser.add_argument("--seed", type=int)
     parser.add_argument("--current", nargs=5, type=float, action="append", default=[],
                         metavar=("DX", "DY", "DZ", "INTENSITY", "SPREAD"))
@@ -140,9 +159,25 @@ def script_arguments(argv=None):
 
 def parse(argv):
     args = build_parser().parse_args(argv)
-    if not (args.fields or args.preview or args.simulate or args.show_rust):
-        raise BatchError("nothing to do: give --fields, --simulate MODEL, --preview FIELD "
-                         "and/or --show-rust")
+    if not (args.fields or args.preview or args.simulate or args.show_rust or args.bake or args.uv_create):
+        raise BatchError("nothing to do: give --fields, --simulate MODEL, --preview FIELD, "
+                         "--show-rust and/or --bake DIR")
+    bake_options = {"--bake-resolution": args.bake_resolution, "--bake-margin": args.bake_margin,
+                    "--bake-formats": args.bake_formats, "--bake-preset": args.bake_preset,
+                    "--bake-material": args.bake_material}
+    given = [name for name, value in bake_options.items() if value is not None]
+    if given and not args.bake:
+        raise BatchError(f"{', '.join(given)} need --bake DIR")
+    if args.bake_resolution is not None and not 16 <= args.bake_resolution <= 16384:
+        raise BatchError("--bake-resolution must be between 16 and 16384")
+    if args.bake_margin is not None and not 0 <= args.bake_margin <= 256:
+        raise BatchError("--bake-margin must be between 0 and 256")
+    if args.bake_formats is not None:
+        formats = [f.strip().lower() for f in args.bake_formats.split(",") if f.strip()]
+        unknown = [f for f in formats if f not in BAKE_FORMATS]
+        if unknown or not formats:
+            raise BatchError(f"--bake-formats takes some of {','.join(BAKE_FORMATS)}, got '{args.bake_formats}'")
+        args.bake_formats = formats
     for model, options in (("seawater", {
             "--iterations": args.iterations, "--frequency": args.frequency, "--steady": args.steady,
             "--seeds": args.seeds, "--plot": args.plot, "--blisters": args.blisters or None,
@@ -357,6 +392,32 @@ def _print_atmospheric(obj):
           f"{len(written)} attributes; {atmospheric_summary(report)}; maps {report.get('images', '')}")
 
 
+def _bake_options(args):
+    """Keyword arguments of corrode.bake for the --bake* flags."""
+    options = {"directory": os.path.abspath(args.bake)}
+    if args.bake_resolution is not None:
+        options["resolution"] = args.bake_resolution
+    if args.bake_margin is not None:
+        options["margin"] = args.bake_margin
+    if args.bake_formats is not None:
+        options["formats"] = {f.upper() for f in args.bake_formats}
+    if args.bake_preset is not None:
+        options["preset"] = args.bake_preset.upper()
+    if args.bake_material is not None:
+        options["material"] = args.bake_material.upper()
+    return options
+
+
+def _print_bake(obj):
+    from .blender import bake_run
+
+    report = obj.corrode.get(bake_run.BAKE_REPORT_KEY)
+    report = report.to_dict() if hasattr(report, "to_dict") else dict(report or {})
+    files = sorted(v for k, v in report.items() if k.startswith("file_"))
+    print(f"corrode batch: '{obj.name}': baked {len(files)} files at {report.get('resolution', 0)}² "
+          f"in {report.get('seconds', 0.0):.1f} s into {report.get('folder', '')}: {', '.join(files)}")
+
+
 def main(argv=None):
     """Run the batch command; `argv` are the arguments after '--'. Returns the exit status."""
     import bpy
@@ -372,10 +433,13 @@ def main(argv=None):
         for obj in objects:
             if obj in partners:
                 raise BatchError(f"'{obj.name}' cannot be its own partner")
-            if args.simulate == "atmospheric" and len(obj.data.uv_layers) == 0:
+            if args.simulate == "atmospheric" and len(obj.data.uv_layers) == 0 and not args.uv_create:
                 # Refused before any run, so no object is half done.
                 raise BatchError(f"'{obj.name}' has no UV map: --simulate atmospheric runs on the "
-                                 "UV texels; unwrap it first")
+                                 "UV texels; unwrap it first or add --uv-create")
+            if args.bake and len(obj.data.uv_layers) == 0 and not args.uv_create:
+                raise BatchError(f"'{obj.name}' has no UV map: --bake bakes into the UV layout; "
+                                 "unwrap it first or add --uv-create")
         if args.save is None and not bpy.data.filepath:
             raise BatchError("the file has never been saved: give --save OUT.blend")
         preview_names = {}
@@ -389,6 +453,13 @@ def main(argv=None):
 
     for obj in objects:
         _apply_settings(obj, args)
+        if args.uv_create and len(obj.data.uv_layers) == 0:
+            error = _compute(obj, "uv_create")
+            if error is not None:
+                print(f"corrode batch: '{obj.name}': {error}", file=sys.stderr)
+                print("corrode batch: nothing was saved", file=sys.stderr)
+                return 1
+            print(f"corrode batch: '{obj.name}': created UV map '{obj.data.uv_layers.active.name}'")
         if args.fields:
             error = _compute(obj)
             if error is not None:
@@ -417,6 +488,13 @@ def main(argv=None):
         if args.show_rust:
             rust.show(obj)
             print(f"corrode batch: '{obj.name}': Corrode Rust material shown")
+        if args.bake:
+            error = _compute(obj, "bake", **_bake_options(args))
+            if error is not None:
+                print(f"corrode batch: '{obj.name}': {error}", file=sys.stderr)
+                print("corrode batch: nothing was saved", file=sys.stderr)
+                return 1
+            _print_bake(obj)
         if args.preview:
             obj.corrode.preview = preview_names[obj.name]
             preview.show(obj)

@@ -1,5 +1,6 @@
 #include "cli/arguments.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstddef>
@@ -150,6 +151,18 @@ auto as_usage(std::string_view option, Make make) {
   }
 }
 
+// "a,b,,c" -> {"a", "b", "c"}.
+std::vector<std::string> comma_list(std::string_view token) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (start <= token.size()) {
+    const std::size_t comma = std::min(token.find(',', start), token.size());
+    if (comma > start) out.emplace_back(token.substr(start, comma - start));
+    start = comma + 1;
+  }
+  return out;
+}
+
 // Shortest round-trip text of a number, for messages ("1000", not "1000.000000").
 std::string text(double value) {
   char buffer[32];
@@ -206,8 +219,10 @@ AtmosphericCommand parse_atmospheric(Tokens& tokens) {
     c.corrosivity = described;
   };
   AtmosphericSettings& s = c.settings;
+  bool bake_option = false;
   while (!tokens.done()) {
     const std::string_view a = tokens.take();
+    bake_option = bake_option || (a.starts_with("--bake-"));
     if (a == "--out" || a == "-o") {
       c.output_dir = tokens.value(a, 1, 0);
     } else if (a == "--years") {
@@ -248,6 +263,20 @@ AtmosphericCommand parse_atmospheric(Tokens& tokens) {
       c.occluders.emplace_back(tokens.value(a, 1, 0));
     } else if (a == "--threads") {
       c.threads = to_count(a, tokens.value(a, 1, 0), 1, 4096);
+    } else if (a == "--bake") {
+      c.bake_dir = std::string(tokens.value(a, 1, 0));
+    } else if (a == "--bake-resolution") {
+      c.bake_resolution = to_count(a, tokens.value(a, 1, 0), 1, 16384);
+    } else if (a == "--bake-formats") {
+      c.bake_exr = c.bake_png = false;
+      for (const std::string& f : comma_list(tokens.value(a, 1, 0))) {
+        if (f == "exr") c.bake_exr = true;
+        else if (f == "png") c.bake_png = true;
+        else throw UsageError("--bake-formats: '" + f + "' is neither exr nor png");
+      }
+    } else if (a == "--bake-preset") {
+      for (const std::string& p : comma_list(tokens.value(a, 1, 0)))
+        c.bake_presets.push_back(as_usage(a, [&] { return packing_preset_named(p); }));
     } else if (a.starts_with("-") && a.size() > 1) {
       throw UsageError("atmospheric: unknown option '" + std::string(a) + "' (see corrode --help)");
     } else if (c.input.empty()) {
@@ -258,6 +287,8 @@ AtmosphericCommand parse_atmospheric(Tokens& tokens) {
   }
   if (c.input.empty()) throw UsageError("atmospheric: MESH file missing");
   if (c.output_dir.empty()) throw UsageError("atmospheric: --out DIR missing");
+  if (!c.bake_dir && bake_option)
+    throw UsageError("atmospheric: --bake-resolution, --bake-formats and --bake-preset need --bake DIR");
   return c;
 }
 
@@ -342,6 +373,12 @@ MESH must carry UV coordinates (OBJ vt, PLY u v / s t, OFF texcoords, OM); units
   --partner FILE:METAL       another metal object for galvanic contact; repeatable
   --occluder FILE            a mesh that shelters the object (differential aeration); repeatable
   --threads N                use at most N threads (default: all cores)
+  --bake DIR                 also bake the maps into the PBR set of docs/baking.md in DIR (created if
+                             missing): NAME_base_color, _roughness, _metallic, _normal, _height,
+                             _opacity, _age and NAME_bake.json (the layers are the run's NAME_rust.exr)
+  --bake-resolution N        texels per side of the baked maps (default: --resolution)
+  --bake-formats exr,png     exr, png or both (default exr)
+  --bake-preset P            packed PNGs: gltf, unreal, unity, comma-separated
 
 exit status: 0 done, 2 bad usage or unusable input, 1 anything else (e.g. output not writable).
 )";

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/atmospheric/simulation/atmospheric_simulation.h"
+#include "core/bake/channel_packing.h"
 #include "core/fields/environment_fields.h"
 
 namespace corrode::cli {
@@ -42,6 +43,11 @@ struct AtmosphericCommand {
   std::string metal = "carbon steel";   // this object's metal (--nobility), for the report
   AtmosphericSettings settings;         // law, years, ... with settings.galvanic.nobility from --nobility
   int threads = 0;                      // TBB worker limit; 0 = all cores
+  // --bake DIR: the run's maps baked into the PBR set of docs/baking.md.
+  std::optional<std::string> bake_dir;
+  int bake_resolution = 0;              // --bake-resolution; 0: the run's --resolution
+  bool bake_exr = true, bake_png = false;  // --bake-formats exr,png
+  std::vector<PackingPreset> bake_presets;  // --bake-preset gltf[,unreal,unity]
 };
 
 struct Command {

@@ -3,11 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "core/atmospheric/law/corrosion_law.h"
+#include "core/bake/channel_packing.h"
 
 namespace corrode::cli {
 namespace {
@@ -101,6 +103,27 @@ TEST(CliArguments, ParsesEveryAtmosphericOption) {
   EXPECT_EQ(a.partners[1].nobility, 8.0);
   EXPECT_EQ(a.occluders, std::vector<std::string>{"roof.obj"});
   EXPECT_EQ(a.threads, 2);
+}
+
+TEST(CliArguments, AtmosphericBakeOptions) {
+  const AtmosphericCommand a = parse({"atmospheric", "m.obj", "-o", "d", "--bake", "maps", "--bake-resolution", "2048",
+                                      "--bake-formats", "exr,png", "--bake-preset", "gltf,unity"})
+                                   .atmospheric;
+  EXPECT_EQ(a.bake_dir, std::optional<std::string>("maps"));
+  EXPECT_EQ(a.bake_resolution, 2048);
+  EXPECT_TRUE(a.bake_exr && a.bake_png);
+  EXPECT_EQ(a.bake_presets, (std::vector<PackingPreset>{PackingPreset::gltf, PackingPreset::unity}));
+  const AtmosphericCommand plain = parse({"atmospheric", "m.obj", "-o", "d"}).atmospheric;
+  EXPECT_FALSE(plain.bake_dir.has_value());
+  const AtmosphericCommand png = parse({"atmospheric", "m.obj", "-o", "d", "--bake", "x", "--bake-formats", "png"}).atmospheric;
+  EXPECT_FALSE(png.bake_exr);
+  EXPECT_TRUE(png.bake_png);
+  for (const auto& args : std::vector<std::vector<const char*>>{
+           {"atmospheric", "m.obj", "-o", "d", "--bake-resolution", "64"},
+           {"atmospheric", "m.obj", "-o", "d", "--bake", "x", "--bake-formats", "tiff"},
+           {"atmospheric", "m.obj", "-o", "d", "--bake", "x", "--bake-preset", "unreal5"},
+           {"atmospheric", "m.obj", "-o", "d", "--bake", "x", "--bake-resolution", "0"}})
+    EXPECT_THROW(parse(args), UsageError) << args.back();
 }
 
 TEST(CliArguments, AtmosphericLawsAndDefaults) {

@@ -2,6 +2,7 @@
 
 #include <tbb/global_control.h>
 
+#include <cctype>
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
@@ -20,6 +21,7 @@
 #include "cli/progress_log.h"
 #include "core/atmospheric/simulation/atmospheric_simulation.h"
 #include "core/bake/exr_writer.h"
+#include "core/bake/pbr_bake.h"
 
 namespace corrode::cli {
 namespace {
@@ -80,6 +82,34 @@ Json settings_json(const AtmosphericCommand& command) {
       .set("threads", command.threads > 0 ? Json(command.threads) : Json("all"));
 }
 
+// The file name stem of a bake: the input's name with anything but letters, digits, '.', '_'
+// and '-' replaced, no leading dot.
+std::string safe_stem(const std::string& name) {
+  std::string out;
+  for (char c : name)
+    out += (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.') ? c : '_';
+  while (!out.empty() && out.front() == '.') out.erase(out.begin());
+  for (std::size_t dots; (dots = out.find("..")) != std::string::npos;) out.replace(dots, 2, "_");
+  return out.empty() ? "object" : out;
+}
+
+// The run's maps through the baker (docs/baking.md): texel layers, no per-vertex ones, so the
+// rust edges are the walk's own.
+PbrBakeResult bake_run_maps(const AtmosphericCommand& command, const UvMeshFile& input, const TexelImage& maps,
+                            Progress& progress) {
+  PbrBakeRequest r;
+  for (std::size_t k = 0; k < maps.channels.size(); ++k)
+    r.texel_layers.push_back({maps.channel_names[k], maps.width, maps.height, maps.channels[k]});
+  r.width = r.height = command.bake_resolution > 0 ? command.bake_resolution : maps.width;
+  r.directory = *command.bake_dir;
+  r.name = safe_stem(std::filesystem::path(command.input).stem().string());
+  r.exr = command.bake_exr;
+  r.png = command.bake_png;
+  r.layers_exr = false;  // the run's own NAME_rust.exr holds them
+  r.presets = command.bake_presets;
+  return bake_pbr(input.mesh, input.uvs, r, progress);
+}
+
 void create_output_dir(const std::string& dir) {
   std::error_code error;
   std::filesystem::create_directories(dir, error);
@@ -129,6 +159,16 @@ void run_atmospheric(const AtmosphericCommand& command, std::ostream* log) {
   write_ply(out.ply, input.mesh.positions(), input.mesh.triangles(), properties);
   const double write_seconds = seconds_since(write_start);
 
+  Json baked = Json::array();
+  double bake_seconds = 0;
+  if (command.bake_dir) {
+    const Clock::time_point bake_start = Clock::now();
+    create_output_dir(*command.bake_dir);
+    const PbrBakeResult bake = bake_run_maps(command, input, result.maps, progress);
+    for (const BakedFile& f : bake.files) baked.push(Json::object().set("kind", f.kind).set("format", f.format).set("path", f.path));
+    bake_seconds = seconds_since(bake_start);
+  }
+
   Json channels = Json::array();
   for (const std::string& c : result.maps.channel_names) channels.push(c);
   const Json report = Json::object()
@@ -136,6 +176,7 @@ void run_atmospheric(const AtmosphericCommand& command, std::ostream* log) {
                           .set("command", "atmospheric")
                           .set("input", command.input)
                           .set("outputs", Json::object().set("exr", out.exr).set("ply", out.ply).set("report", out.report))
+                          .set("baked", std::move(baked))
                           .set("vertices", count(input.mesh.vertex_count()))
                           .set("triangles", count(input.mesh.triangle_count()))
                           .set("map_size", Json::array({result.maps.width, result.maps.height}))
@@ -146,6 +187,7 @@ void run_atmospheric(const AtmosphericCommand& command, std::ostream* log) {
                                                       .set("read", read_seconds)
                                                       .set("simulate", simulate_seconds)
                                                       .set("write", write_seconds)
+                                                      .set("bake", bake_seconds)
                                                       .set("total", seconds_since(start)));
   write_text_file(out.report, report.dump());
 

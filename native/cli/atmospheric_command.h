@@ -16,7 +16,7 @@ struct AtmosphericOutputs {
 };
 AtmosphericOutputs atmospheric_outputs(const AtmosphericCommand& command);
 
-// Runs the command. Progress lines go to `log` (pass nullptr for silence). Throws InvalidInput
+// Runs the command; with --bake, then bakes the maps into the PBR set (docs/baking.md). Progress lines go to `log` (pass nullptr for silence). Throws InvalidInput
 // for unusable input (no UVs, bad settings), std::runtime_error when an output cannot be written.
 void run_atmospheric(const AtmosphericCommand& command, std::ostream* log);
 

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "core/atmospheric/law/corrosion_law.h"
+#include "core/bake/channel_packing.h"
 #include "core/util/errors.h"
 
 namespace corrode::cli {
@@ -131,6 +132,26 @@ TEST(CliAtmospheric, WritesMapsVerticesAndReport) {
                            "rust_lepidocrocite", "rust_maghemite", "rust_porosity", "rust_roughness", "rust_age"})
     EXPECT_NE(header.find(std::string("property float ") + name + "\n"), std::string::npos) << name;
   EXPECT_EQ(header.find("coverage"), std::string::npos);
+}
+
+TEST(CliAtmospheric, BakesTheRunsMapsIntoThePbrSet) {
+  const TempDir dir("atmospheric_bake");
+  std::ofstream(dir / "plate.obj") << plane_obj(3, true);
+  AtmosphericCommand command = small_command(dir, dir / "plate.obj");
+  command.bake_dir = dir / "baked";
+  command.bake_resolution = 32;
+  command.bake_png = true;
+  command.bake_presets = {PackingPreset::unreal};
+  run_atmospheric(command, nullptr);
+  for (const char* file : {"plate_base_color.exr", "plate_normal.exr", "plate_height.exr", "plate_age.exr",
+                           "plate_base_color.png", "plate_opacity.png", "plate_orm.png", "plate_bake.json"})
+    EXPECT_TRUE(std::filesystem::is_regular_file(dir / ("baked/" + std::string(file)))) << file;
+  EXPECT_FALSE(std::filesystem::exists(dir / "baked/plate_rust.exr"));  // the run's own EXR holds the layers
+  Imf::InputFile height((dir / "baked/plate_height.exr").c_str());
+  EXPECT_EQ(height.header().dataWindow().max.x, 31);
+  const std::string report = slurp(atmospheric_outputs(command).report);
+  EXPECT_NE(report.find("\"baked\""), std::string::npos);
+  EXPECT_NE(report.find("plate_orm.png"), std::string::npos);
 }
 
 TEST(CliAtmospheric, PittingWithAPartnerAndAnOccluder) {

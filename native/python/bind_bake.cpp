@@ -1,8 +1,12 @@
-// corrode._native.bake_layers_exr: per-vertex layers into a multi-channel OpenEXR (see corrode.sim.bake_maps).
+// corrode._native.bake_layers_exr: per-vertex layers into a multi-channel OpenEXR;
+// corrode._native.bake_pbr: the whole bake of docs/baking.md (see corrode.sim.bake_maps).
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
+#include <iterator>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,6 +15,7 @@
 #include "call_context.h"
 #include "core/bake/exr_writer.h"
 #include "core/bake/layer_bake.h"
+#include "core/bake/pbr_bake.h"
 #include "core/util/errors.h"
 
 namespace corrode::python {
@@ -47,12 +52,120 @@ py::dict bake_layers_exr(const py::array& vertices, const py::array& triangles, 
   return out;
 }
 
+
+using LayerList = std::vector<std::pair<std::string, FloatArray>>;
+
+// Per-corner data of shape (M, 3, k), or an empty span for None.
+std::span<const float> corner_array(const std::optional<FloatArray>& array, std::size_t triangles, py::ssize_t k,
+                                    const std::string& name) {
+  if (!array) return {};
+  if (array->ndim() != 3 || array->shape(0) != static_cast<py::ssize_t>(triangles) || array->shape(1) != 3 ||
+      array->shape(2) != k)
+    throw InvalidInput(name + " must have shape (M, 3, " + std::to_string(k) + "), one entry per triangle corner");
+  return {array->data(), static_cast<std::size_t>(array->size())};
+}
+
+double setting(const py::dict& settings, const char* key, double fallback) {
+  return settings.contains(key) ? settings[key].cast<double>() : fallback;
+}
+
+BoundaryDetailSettings detail_from(const py::dict& d) {
+  BoundaryDetailSettings s;
+  for (const auto& item : d) {
+    const std::string key = item.first.cast<std::string>();
+    static const char* known[] = {"edge_noise", "noise_scale", "noise_detail", "noise_roughness", "edge_band",
+                                  "edge_bump", "scale_bump", "scale_bump_scale", "pit_depth"};
+    if (std::find_if(std::begin(known), std::end(known), [&](const char* k) { return key == k; }) == std::end(known))
+      throw InvalidInput("unknown boundary detail setting '" + key + "'");
+  }
+  s.edge_noise = setting(d, "edge_noise", s.edge_noise);
+  s.noise_scale = setting(d, "noise_scale", s.noise_scale);
+  s.noise_detail = setting(d, "noise_detail", s.noise_detail);
+  s.noise_roughness = setting(d, "noise_roughness", s.noise_roughness);
+  s.edge_band = setting(d, "edge_band", s.edge_band);
+  s.edge_bump = setting(d, "edge_bump", s.edge_bump);
+  s.scale_bump = setting(d, "scale_bump", s.scale_bump);
+  s.scale_bump_scale = setting(d, "scale_bump_scale", s.scale_bump_scale);
+  s.pit_depth = setting(d, "pit_depth", s.pit_depth);
+  return s;
+}
+
+py::dict detail_dict(const BoundaryDetailSettings& s) {
+  py::dict d;
+  d["edge_noise"] = s.edge_noise;
+  d["noise_scale"] = s.noise_scale;
+  d["noise_detail"] = s.noise_detail;
+  d["noise_roughness"] = s.noise_roughness;
+  d["edge_band"] = s.edge_band;
+  d["edge_bump"] = s.edge_bump;
+  d["scale_bump"] = s.scale_bump;
+  d["scale_bump_scale"] = s.scale_bump_scale;
+  d["pit_depth"] = s.pit_depth;
+  return d;
+}
+
+py::dict bake_pbr(const py::array& vertices, const py::array& triangles, const FloatArray& uvs,
+                  const LayerList& vertex_layers, const LayerList& texel_layers,
+                  const std::optional<FloatArray>& corner_normals, const std::optional<FloatArray>& corner_tangents,
+                  int width, int height, int margin, const py::dict& detail, const std::string& directory,
+                  const std::string& name, bool exr, bool png, const std::vector<std::string>& presets, int threads,
+                  const py::object& progress_callback) {
+  SurfaceMesh mesh = mesh_from_arrays(vertices, triangles, "mesh");
+  const std::size_t m = mesh.triangle_count();
+  if (uvs.ndim() != 3 || uvs.shape(0) != static_cast<py::ssize_t>(m) || uvs.shape(1) != 3 || uvs.shape(2) != 2)
+    throw InvalidInput("uvs must have shape (M, 3, 2), one (u, v) per triangle corner");
+  PbrBakeRequest request;
+  for (const auto& [layer, values] : vertex_layers) {
+    if (values.ndim() != 1 || values.shape(0) != static_cast<py::ssize_t>(mesh.vertex_count()))
+      throw InvalidInput("layer '" + layer + "' must have one value per vertex");
+    request.vertex_layers.push_back({layer, {values.data(), static_cast<std::size_t>(values.shape(0))}});
+  }
+  for (const auto& [layer, values] : texel_layers) {
+    if (values.ndim() != 2) throw InvalidInput("texel layer '" + layer + "' must be a 2D (height, width) map");
+    request.texel_layers.push_back({layer, static_cast<int>(values.shape(1)), static_cast<int>(values.shape(0)),
+                                    {values.data(), static_cast<std::size_t>(values.size())}});
+  }
+  request.corner_normals = corner_array(corner_normals, m, 3, "corner_normals");
+  request.corner_tangents = corner_array(corner_tangents, m, 4, "corner_tangents");
+  request.width = width;
+  request.height = height;
+  request.margin = margin;
+  request.detail = detail_from(detail);
+  request.directory = directory;
+  request.name = name;
+  request.exr = exr;
+  request.png = png;
+  for (const std::string& p : presets) request.presets.push_back(packing_preset_named(p));
+  const std::span<const float> uv_span(uvs.data(), static_cast<std::size_t>(uvs.size()));
+  Progress progress = make_progress(progress_callback);
+  const PbrBakeResult result = run_released(threads, [&] { return bake_pbr(mesh, uv_span, request, progress); });
+  py::list files;
+  for (const BakedFile& f : result.files) files.append(py::make_tuple(f.kind, f.format, f.path, f.channels));
+  py::dict seconds;
+  for (const BakeStage& s : result.stages) seconds[py::str(s.name)] = s.seconds;
+  py::dict out;
+  out["files"] = files;
+  out["height_range"] = py::make_tuple(result.height_min, result.height_max);
+  out["covered_texels"] = result.covered_texels;
+  out["rust_texels"] = result.rust_texels;
+  out["detail"] = detail_dict(result.detail);
+  out["seconds"] = seconds;
+  return out;
+}
+
 }  // namespace
 
 void bind_bake(py::module_& m) {
   m.def("bake_layers_exr", &bake_layers_exr, py::arg("vertices"), py::arg("triangles"), py::arg("uvs"),
         py::arg("layers"), py::arg("width"), py::arg("height"), py::arg("margin"), py::arg("path"),
         py::arg("threads"), py::arg("progress"), "Bake per-vertex layers into one OpenEXR (see corrode.sim.bake_maps).");
+  m.def("bake_pbr", &bake_pbr, py::arg("vertices"), py::arg("triangles"), py::arg("uvs"), py::arg("vertex_layers"),
+        py::arg("texel_layers"), py::arg("corner_normals"), py::arg("corner_tangents"), py::arg("width"),
+        py::arg("height"), py::arg("margin"), py::arg("detail"), py::arg("directory"), py::arg("name"), py::arg("exr"),
+        py::arg("png"), py::arg("presets"), py::arg("threads"), py::arg("progress"),
+        "The whole bake of docs/baking.md: layers EXR, PBR maps, presets, report (see corrode.sim.bake_maps).");
+  m.def("boundary_detail_defaults", [] { return detail_dict(BoundaryDetailSettings{}); },
+        "The native defaults of the boundary detail (0 scales: derived from the mesh's size).");
 }
 
 }  // namespace corrode::python

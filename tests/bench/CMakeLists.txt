@@ -7,3 +7,8 @@ target_compile_definitions(corrode_bench PRIVATE CORRODE_EMBREE_MAJOR=${CORRODE_
 # corrode_bench_atmospheric: the atmospheric model's texel surface and walk at 512^2 to 2048^2.
 add_executable(corrode_bench_atmospheric bench_atmospheric.cpp)
 target_link_libraries(corrode_bench_atmospheric PRIVATE corrode_core)
+
+# corrode_bench_bake: the whole bake (layers EXR, PBR set as EXR and PNG, a preset) at 1024^2 to
+# 4096^2, split by stage.
+add_executable(corrode_bench_bake bench_bake.cpp)
+target_link_libraries(corrode_bench_bake PRIVATE corrode_core)

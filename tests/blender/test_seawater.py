@@ -79,7 +79,8 @@ def test_writes_every_attribute_in_range():
     attribute = mesh.attributes["rust_color"]
     assert attribute.domain == 'POINT' and attribute.data_type == 'FLOAT_COLOR'
     rgba = _colors(mesh)
-    assert rgba[:, :3].min() >= 0.0 and rgba[:, :3].max() <= 1.0 and np.allclose(rgba[:, 3], 1.0)
+    assert rgba[:, :3].min() >= 0.0 and rgba[:, :3].max() <= 1.0
+    assert np.array_equal(rgba[:, 3], (age >= 0).astype(np.float32)), "alpha: the material's coverage"
     assert rgba[oxide > 0.5, :3].std(axis=0).max() >= 0.0
     assert not np.allclose(rgba[oxide > 0.5, :3].mean(0), rgba[oxide == 0, :3].mean(0)), \
         "rust and bare metal must differ in colour"
@@ -214,7 +215,8 @@ def test_rerun_replaces():
     assert _key_names(obj) == ["Basis", KEY], _key_names(obj)
     assert _history_images() == ["Corrode History Torus"], _history_images()
     assert [m.name for m in bpy.data.materials] == ["Corrode Rust"]
-    assert [g.name for g in bpy.data.node_groups] == ["Corrode Rust Surface"]
+    assert sorted(g.name for g in bpy.data.node_groups) == [
+        "Corrode Rust Boundary", "Corrode Rust Surface", "Corrode Rust Time"]
     # The rerun starts from the bare shape, not from the raised blisters of the run before.
     obj.corrode.seed = 3
     first = ct.values(obj.data, "rust_magnetite").copy()
@@ -393,12 +395,12 @@ def test_rust_material_builds():
     assert all(s.link == 'OBJECT' and s.material == material for s in obj.material_slots)
     nodes = material.node_tree.nodes
     names = {n.attribute_name for n in nodes if n.bl_idname == "ShaderNodeAttribute"}
-    assert names == {"rust_color", "rust_roughness", "rust_metallic"}, names
+    assert {"rust_color", "rust_roughness", "rust_metallic", "rust_age"} <= names, names
     group = bpy.data.node_groups["Corrode Rust Surface"]
     linked = {l.to_socket.name for l in group.links if l.to_node.bl_idname == "ShaderNodeBsdfPrincipled"}
-    assert linked == {"Base Color", "Roughness", "Metallic"}, linked
+    assert {"Base Color", "Roughness", "Metallic", "Normal", "Alpha"} <= linked, linked
     out = [l for l in material.node_tree.links if l.to_node.bl_idname == "ShaderNodeOutputMaterial"]
-    assert len(out) == 1 and out[0].to_socket.name == "Surface"
+    assert sorted(l.to_socket.name for l in out) == ["Displacement", "Surface"]
     assert bpy.ops.corrode.rust_material(action='SHOW') == {'FINISHED'}
     assert [m.name for m in bpy.data.materials] == ["Corrode Rust"]
     assert bpy.ops.corrode.rust_material(action='HIDE') == {'FINISHED'}

@@ -114,13 +114,16 @@ class AtmosphericRun(SimulationRun):
         obj = self._target(objects)
         values = {attribute: self.result[key] for attribute, key in ATMOSPHERIC_LAYERS.items()}
         values[METALLIC_ATTRIBUTE] = self.appearance["metallic"]
+        from ..materials import rust
+        color = rust.bare_iron_where_clean(values, self.appearance["color"], self.result["age"])
         count = len(obj.data.vertices)
         for name, array in values.items():  # check everything before the first write
             if np.shape(array) != (count,):
                 raise mesh_io.MeshError(f"'{name}' has shape {np.shape(array)}, expected ({count},)")
         images = self._write_maps(bpy, obj)
         mesh_io.write_point_attributes(obj.data, values, remove=SEAWATER_ONLY)
-        mesh_io.write_point_colors(obj.data, naming.COLOR_ATTRIBUTE, self.appearance["color"])
+        rust.write_color(obj.data, color, self.result["age"])  # alpha: coverage
+        rust.set_run_properties(obj, end=self.sim_kwargs["years"], age_counts_back=True)  # age: years since
         keys = obj.data.shape_keys
         stale_key = keys.key_blocks.get(naming.BLISTER_SHAPE_KEY) if keys is not None else None
         if stale_key is not None:

@@ -38,7 +38,7 @@ def world_matrix(obj):
     return np.array(obj.matrix_world, dtype=np.float32)
 
 
-def _mesh_arrays(mesh, matrix):
+def mesh_arrays(mesh, matrix):
     """World-space float32 (N, 3) positions and int32 (M, 3) loop triangles of a mesh."""
     n = len(mesh.vertices)
     co = np.empty(n * 3, dtype=np.float32)
@@ -70,7 +70,7 @@ def read_evaluated(obj, depsgraph):
                 f"({original_count} -> {evaluated_count}); Corrode writes one value per original "
                 "vertex, so only deforming modifiers are supported. Apply or disable the "
                 "topology-changing modifiers (Subdivision, Remesh, Decimate, ...) first")
-        vertices, triangles = _mesh_arrays(mesh, world_matrix(obj_eval))
+        vertices, triangles = mesh_arrays(mesh, world_matrix(obj_eval))
     finally:
         obj_eval.to_mesh_clear()
     if len(vertices) == 0:
@@ -100,7 +100,7 @@ def read_occluders(view_layer, depsgraph, exclude=()):
         try:
             if len(mesh.polygons) == 0:
                 continue
-            vertices, triangles = _mesh_arrays(mesh, world_matrix(obj_eval))
+            vertices, triangles = mesh_arrays(mesh, world_matrix(obj_eval))
         finally:
             obj_eval.to_mesh_clear()
         if len(triangles) and np.isfinite(vertices).all():
@@ -243,7 +243,7 @@ def uv_map_name(mesh):
     return layers.active.name if layers.active is not None else layers[0].name
 
 
-def _triangle_uvs(mesh, uv_name):
+def triangle_uvs(mesh, uv_name):
     """float32 (M, 3, 2): the UV of each loop-triangle corner of `mesh` (loop triangles computed)."""
     m = len(mesh.loop_triangles)
     loops = np.empty(m * 3, dtype=np.int32)
@@ -275,7 +275,7 @@ def read_evaluated_with_uvs(obj, depsgraph):
         mesh.calc_loop_triangles()
         if len(mesh.loop_triangles) != len(triangles):
             raise MeshError(f"'{obj.name}' changed while it was read")
-        uvs = _triangle_uvs(mesh, uv_name)
+        uvs = triangle_uvs(mesh, uv_name)
     finally:
         obj_eval.to_mesh_clear()
     if not np.isfinite(uvs).all():
@@ -305,7 +305,7 @@ def read_world_geometry(obj, depsgraph):
     obj_eval = obj.evaluated_get(depsgraph)
     mesh = obj_eval.to_mesh()
     try:
-        vertices, triangles = _mesh_arrays(mesh, world_matrix(obj_eval))
+        vertices, triangles = mesh_arrays(mesh, world_matrix(obj_eval))
     finally:
         obj_eval.to_mesh_clear()
     if len(triangles) == 0:

@@ -75,6 +75,8 @@ class SeawaterRun(SimulationRun):
         obj = self._target(objects)
         values = {attribute: self.result[layer] for attribute, layer in naming.SEAWATER_LAYERS.items()}
         values.update({attribute: self.appearance[key] for attribute, key in naming.BRDF_ATTRIBUTES.items()})
+        from ..materials import rust
+        color = rust.bare_iron_where_clean(values, self.appearance["color"], self.result["age"])
         count = len(obj.data.vertices)
         for name, array in values.items():  # check everything before the first write
             if np.shape(array) != (count,):
@@ -84,7 +86,9 @@ class SeawaterRun(SimulationRun):
         image = self._write_plot(bpy, obj)
         mesh_io.write_point_attributes(obj.data, values, remove=ATMOSPHERIC_ONLY)
         forget_atmospheric_run(bpy, obj)
-        mesh_io.write_point_colors(obj.data, naming.COLOR_ATTRIBUTE, self.appearance["color"])
+        rust.write_color(obj.data, color, self.result["age"])  # alpha: coverage
+        rust.set_run_properties(obj, end=self.sim_kwargs.get("iterations", self.summary()["iterations"]),
+                                age_counts_back=False)  # age: the iteration it rusted at
         key = _blister_key(obj)
         if self.blister_displacement:
             offsets = mesh_io.local_offsets(obj, self.result["blister_height"])

@@ -3,7 +3,8 @@
 Definition format (one JSON object per file, shaders/<name>.json):
 
     name        node-group name; building again rebuilds that group in place (materials that use
-                it keep pointing at it), so groups are never duplicated
+                it keep pointing at it), so groups are never duplicated; build_named_group
+                leaves a group alone when it was built from the same definition
     tree_type   "ShaderNodeTree" (default) or another node-tree idname
     version     integer, stored on the group as the custom property corrode_definition_version
     inputs, outputs
@@ -23,6 +24,7 @@ Group sockets are created with group.interface.new_socket on 4.x and group.input
 on 3.x, chosen by what the node tree offers (hasattr), never by version number.
 """
 
+import hashlib
 import json
 import os
 
@@ -174,6 +176,23 @@ def build_group(definition):
     return group
 
 
+def definition_digest(definition):
+    """A digest of a definition's content: equal digests build equal groups."""
+    text = json.dumps(definition, sort_keys=True, separators=(",", ":"))
+    return hashlib.sha1(text.encode("utf-8")).hexdigest()
+
+
 def build_named_group(name):
-    """Build the group defined in shaders/<name>.json."""
-    return build_group(load_definition(name))
+    """The group defined in shaders/<name>.json: the existing one when it was built from this very
+    definition, else built (or rebuilt in place). Rebuilding resets the sockets of every group
+    node that uses the group, so an up-to-date group is left alone: the materials of other
+    objects that use it keep their links and values."""
+    definition = load_definition(name)
+    digest = definition_digest(definition)
+    group = bpy.data.node_groups.get(definition["name"])
+    if group is not None and group.get("corrode_definition_digest") == digest and \
+            group.bl_idname == definition.get("tree_type", "ShaderNodeTree"):
+        return group
+    group = build_group(definition)
+    group["corrode_definition_digest"] = digest
+    return group

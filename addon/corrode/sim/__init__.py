@@ -15,19 +15,21 @@ raises ValueError, a cancelled call raises Cancelled, and nothing partial is eve
 from .appearance import LAYER_NAMES, brdf_parameters
 from . import history_plot
 from .atmospheric import corrosion_law, expected_loss, galvanic_series, simulate_atmospheric
-from .bake import bake_maps, safe_file_name
+from .bake import BOUNDARY_DETAIL_DEFAULTS, bake_maps, boundary_detail, safe_file_name
 from .errors import Cancelled
 from .fields import FIELD_NAMES, compute_fields
 from .seawater import simulate_seawater
 from .tendencies import RUST_TYPES, TABLE2_WEIGHTS, tendencies
 
 __all__ = [
+    "BOUNDARY_DETAIL_DEFAULTS",
     "Cancelled",
     "FIELD_NAMES",
     "LAYER_NAMES",
     "RUST_TYPES",
     "TABLE2_WEIGHTS",
     "bake_maps",
+    "boundary_detail",
     "brdf_parameters",
     "history_plot",
     "safe_file_name",

@@ -147,11 +147,11 @@ def simulate_atmospheric(vertices, triangles, uvs, *, years, corrosivity="C3", t
         raise ValueError(f"mode must be one of {', '.join(MODES)}, got {mode!r}")
     options = {
         "years": check.number(years, "years", low=0, low_open=True, high=1000),
-        "thickness": check.number(thickness, "thickness", low=0, low_open=True, high=10),
+        "thickness": check.number(thickness, "thickness", low=0, low_open=True, high=1),
         "start_points": check.integer(start_points, "start_points", low=1, high=1000000),
         "add_start_points": bool(add_start_points),
         "pitting": mode == "pitting",
-        "pitting_factor": check.number(pitting_factor, "pitting_factor", low=1, high=1e4),
+        "pitting_factor": check.number(pitting_factor, "pitting_factor", low=1, high=1000),
         "pit_share": check.number(pit_share, "pit_share", low=0, high=1),
         "resolution": check.integer(resolution, "resolution", low=8, high=8192),
         "time_step": check.number(time_step, "time_step", low=0, low_open=True, high=100),
@@ -159,7 +159,7 @@ def simulate_atmospheric(vertices, triangles, uvs, *, years, corrosivity="C3", t
         "nobility": check.metal(nobility, _native.metal_nobility),
         "contact_tolerance": check.number(contact_tolerance, "contact_tolerance", low=0, low_open=True,
                                           allow_none=True) or 0.0,
-        "max_galvanic_factor": check.number(max_galvanic_factor, "max_galvanic_factor", low=1, high=1e6),
+        "max_galvanic_factor": check.number(max_galvanic_factor, "max_galvanic_factor", low=1, high=1e4),
         "aeration": bool(aeration),
         "aeration_distance": check.number(aeration_distance, "aeration_distance", low=0, low_open=True,
                                           allow_none=True) or 0.0,

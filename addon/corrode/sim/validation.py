@@ -10,6 +10,9 @@ import numbers
 import numpy as np
 
 _FLOAT_DTYPES = (np.float32, np.float64)
+# Largest coordinate magnitude in metres (SurfaceMesh::kMaxCoordinate): Embree takes rays from
+# within 1.8e18 only.
+MAX_COORDINATE = 1e15
 _INT_DTYPES = (np.int32, np.int64)
 
 
@@ -26,6 +29,10 @@ def positions(array, name="vertices"):
     if bad.any():
         raise ValueError(f"{name}: vertex {int(np.argmax(bad))} has a non-finite coordinate "
                          f"({int(bad.sum())} such vertices)")
+    far = (np.abs(a) > MAX_COORDINATE).any(axis=1)
+    if far.any():
+        raise ValueError(f"{name}: vertex {int(np.argmax(far))} has a coordinate beyond {MAX_COORDINATE:g} m "
+                         f"({int(far.sum())} such vertices)")
     return np.ascontiguousarray(a)
 
 
@@ -58,8 +65,13 @@ def vector3(value, name, nonzero=True):
         raise ValueError(f"{name} must be three numbers, got {value!r}") from None
     if len(x) != 3 or not all(math.isfinite(c) for c in x):
         raise ValueError(f"{name} must be three finite numbers, got {value!r}")
-    if nonzero and not any(x):
-        raise ValueError(f"{name} must not be the zero vector")
+    if nonzero:
+        if not any(x):
+            raise ValueError(f"{name} must not be the zero vector")
+        # A direction: scaled so its largest component is +-1, so that neither a tiny (1e-300)
+        # nor a huge (1e300) vector underflows or overflows in the core's dot products.
+        largest = max(abs(c) for c in x)
+        x = tuple(c / largest for c in x)
     return x
 
 

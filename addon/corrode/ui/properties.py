@@ -6,7 +6,8 @@ accessibility, samples; to_sim_kwargs() gives the arguments of corrode.sim.compu
 model Simulate runs and the preview. The model settings come from two mixins, so every property
 keeps its flat path Object.corrode.<name> and saved .blend files load unchanged:
 seawater_properties.SeawaterSettings (corrode.sim.simulate_seawater, seed 000) and
-atmospheric_properties.AtmosphericSettings (corrode.sim.simulate_atmospheric, seed 001).
+atmospheric_properties.AtmosphericSettings (corrode.sim.simulate_atmospheric, seed 001), and the
+bake settings from bake_properties.BakeSettings (corrode.bake).
 
 A current may be linked to an arrow empty: its world +Z axis (the way a SINGLE_ARROW empty
 points) is then the current's direction at run time.
@@ -25,6 +26,7 @@ from bpy.types import PropertyGroup
 from ..blender import naming
 from . import atmospheric_properties
 from .atmospheric_properties import AtmosphericSettings
+from .bake_properties import BakeSettings
 from .seawater_properties import SeawaterSettings
 
 # Kept importable from here: tests/blender/test_atmospheric.py reads ui.properties.METALS.
@@ -139,7 +141,7 @@ MODELS = (
 )
 
 
-class CorrodeObjectSettings(SeawaterSettings, AtmosphericSettings, PropertyGroup):
+class CorrodeObjectSettings(SeawaterSettings, AtmosphericSettings, BakeSettings, PropertyGroup):
     """Everything Corrode keeps on an object: the shared settings here, the models' in the mixins."""
 
     seed: IntProperty(name="Seed", default=0, min=0, description="Seed of the salt noise and sample jitter")

@@ -2,15 +2,16 @@
 
 import bpy
 
-from . import (atmospheric_operators, atmospheric_panels, atmospheric_properties, operators, panels,
-               properties, seawater_operators, seawater_panels)
+from . import (atmospheric_operators, atmospheric_panels, atmospheric_properties, bake_operators, bake_panels,
+               operators, panels, properties, seawater_operators, seawater_panels)
 
 # Property groups first, CorrodePartner and CorrodeCurrent before CorrodeObjectSettings, which
 # holds collections of them (the seawater settings are plain properties of a mixin: no class).
 # Panels in the order they show, the parent CORRODE_PT_simulation before the models' sub-panels.
 classes = (atmospheric_properties.classes + properties.classes
            + operators.classes + seawater_operators.classes + atmospheric_operators.classes
-           + panels.classes + seawater_panels.classes + atmospheric_panels.classes)
+           + bake_operators.classes
+           + panels.classes + seawater_panels.classes + atmospheric_panels.classes + bake_panels.classes)
 
 
 def register():

@@ -1,17 +1,34 @@
-// Writes a TexelImage as one single-part OpenEXR file: 32-bit float channels named as in the
-// image, ZIP compression. Blender's first pixel row is the last EXR scanline, so rows are
-// flipped on the way out and the image loads the right way up (shared reference
-// blender-notes.md, "OpenEXR as Blender 3.4 reads it"). The only file that includes OpenEXR.
+// Writes images as single-part OpenEXR files: float channels (32-bit, or 16-bit half where the
+// caller asks) named by the caller (a
+// layer's name, "R", "G", "B" for colour, "Y" for one value, as Blender reads them), ZIP
+// compression. Blender's first pixel row is the last EXR scanline, so rows are flipped on the
+// way out (in blocks of scanlines, no full copy) and the image loads the right way up (shared
+// reference blender-notes.md, "OpenEXR as Blender 3.4 reads it"). Compression runs on OpenEXR's
+// own thread pool. The only file that includes OpenEXR.
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "core/bake/texel_image.h"
 
 namespace corrode {
 
+struct ExrChannel {
+  std::string name;
+  const float* values = nullptr;  // width * height, row 0 at the bottom
+  bool half = false;              // stored as 16-bit half float (OpenEXR converts on the way out)
+};
+
+struct ExrOptions {
+  int threads = 0;     // compression threads; 0: as many as the calling TBB arena has
+  int zip_level = 4;   // zlib level of ZIP compression, 1..9 (OpenEXR's default is 6)
+};
+
 // Throws InvalidInput for an empty or inconsistent image, std::runtime_error when the file
 // cannot be written (the message names the path).
-void write_exr(const std::string& path, const TexelImage& image);
+void write_exr(const std::string& path, int width, int height, const std::vector<ExrChannel>& channels,
+               const ExrOptions& options = {});
+void write_exr(const std::string& path, const TexelImage& image, const ExrOptions& options = {});
 
 }  // namespace corrode

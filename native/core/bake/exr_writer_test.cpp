@@ -42,5 +42,27 @@ TEST(ExrWriter, RefusesInconsistentImagesAndUnwritablePaths) {
   EXPECT_THROW(write_exr("/nonexistent-dir/x.exr", TexelImage{1, 1, {"a"}, {{1}}}), std::runtime_error);
 }
 
+TEST(ExrWriter, TallImagesFlipAcrossBlocksAndColourChannelsKeepTheirNames) {
+  // 600 rows: more than one block of scanlines. Value = Blender row index.
+  const int w = 2, h = 600;
+  std::vector<float> r(static_cast<std::size_t>(w * h)), y(r.size(), 0.5f);
+  for (int row = 0; row < h; ++row)
+    for (int x = 0; x < w; ++x) r[static_cast<std::size_t>(row * w + x)] = static_cast<float>(row);
+  const auto path = (std::filesystem::temp_directory_path() / "corrode_exr_tall.exr").string();
+  write_exr(path, w, h, {{"R", r.data()}, {"G", y.data()}, {"B", y.data()}}, ExrOptions{2, 1});
+  Imf::InputFile file(path.c_str());
+  EXPECT_NE(file.header().channels().findChannel("R"), nullptr);
+  EXPECT_NE(file.header().channels().findChannel("B"), nullptr);
+  std::vector<float> back(r.size());
+  Imf::FrameBuffer frame;
+  frame.insert("R", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(back.data()), 4, 4 * w));
+  file.setFrameBuffer(frame);
+  file.readPixels(0, h - 1);
+  for (int line = 0; line < h; ++line) ASSERT_EQ(back[static_cast<std::size_t>(line * w)], static_cast<float>(h - 1 - line)) << line;
+  EXPECT_THROW(write_exr(path, w, h, {{"R", r.data()}, {"R", r.data()}}), InvalidInput);
+  EXPECT_THROW(write_exr(path, w, h, {{"R", nullptr}}), InvalidInput);
+  std::remove(path.c_str());
+}
+
 }  // namespace
 }  // namespace corrode

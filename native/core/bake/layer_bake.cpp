@@ -3,6 +3,7 @@
 #include <cmath>
 #include <set>
 
+#include "core/bake/margin_padding.h"
 #include "core/bake/uv_rasterizer.h"
 #include "core/util/errors.h"
 

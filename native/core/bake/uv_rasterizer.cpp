@@ -1,12 +1,71 @@
 #include "core/bake/uv_rasterizer.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 #include <string>
 
 #include "core/util/errors.h"
+#include "core/util/parallel.h"
 
 namespace corrode {
+
+namespace {
+
+// A triangle's corners in texel units and the rows its bounding box touches.
+struct TexelTriangle {
+  double px[3], py[3], area;
+  int x0, x1, y0, y1;
+};
+
+bool to_texels(std::span<const float> uvs, std::size_t t, int width, int height, TexelTriangle& out) {
+  for (int k = 0; k < 3; ++k) {
+    out.px[k] = static_cast<double>(uvs[t * 6 + 2 * k]) * width;
+    out.py[k] = static_cast<double>(uvs[t * 6 + 2 * k + 1]) * height;
+  }
+  const double* px = out.px;
+  const double* py = out.py;
+  out.area = (px[1] - px[0]) * (py[2] - py[0]) - (px[2] - px[0]) * (py[1] - py[0]);
+  if (!(std::fabs(out.area) > 1e-12)) return false;  // degenerate in UV space: covers no texel centre
+  // Clamped in double before the cast: UVs far outside [0, 1] would overflow an int.
+  const auto texel = [](double value, int size) {
+    return static_cast<int>(std::clamp(value, -1.0, static_cast<double>(size)));
+  };
+  out.x0 = std::max(0, texel(std::floor(std::min({px[0], px[1], px[2]}) - 0.5), width));
+  out.x1 = std::min(width - 1, texel(std::ceil(std::max({px[0], px[1], px[2]}) - 0.5), width));
+  out.y0 = std::max(0, texel(std::floor(std::min({py[0], py[1], py[2]}) - 0.5), height));
+  out.y1 = std::min(height - 1, texel(std::ceil(std::max({py[0], py[1], py[2]}) - 0.5), height));
+  return out.x0 <= out.x1 && out.y0 <= out.y1;
+}
+
+// The texel centres of rows [row0, row1) inside triangle t; a texel already taken keeps its
+// (lower) triangle.
+void cover_rows(const TexelTriangle& tri, std::int32_t t, int row0, int row1, TexelCoverage& out) {
+  const double* px = tri.px;
+  const double* py = tri.py;
+  const double eps = 1e-9;
+  const int width = out.width;
+  for (int y = std::max(row0, tri.y0); y <= std::min(row1 - 1, tri.y1); ++y) {
+    const double cy = y + 0.5;
+    for (int x = tri.x0; x <= tri.x1; ++x) {
+      const double cx = x + 0.5;
+      const double w0 = ((px[1] - cx) * (py[2] - cy) - (px[2] - cx) * (py[1] - cy)) / tri.area;
+      const double w1 = ((px[2] - cx) * (py[0] - cy) - (px[0] - cx) * (py[2] - cy)) / tri.area;
+      const double w2 = 1.0 - w0 - w1;
+      if (w0 < -eps || w1 < -eps || w2 < -eps) continue;
+      const std::size_t i = static_cast<std::size_t>(y) * width + x;
+      if (out.triangle[i] >= 0) continue;
+      out.triangle[i] = t;
+      out.barycentric[3 * i] = static_cast<float>(w0);
+      out.barycentric[3 * i + 1] = static_cast<float>(w1);
+      out.barycentric[3 * i + 2] = static_cast<float>(w2);
+    }
+  }
+}
+
+}  // namespace
 
 TexelCoverage rasterize_uvs(const SurfaceMesh& mesh, std::span<const float> uvs, int width, int height,
                             Progress::Span progress) {
@@ -26,40 +85,31 @@ TexelCoverage rasterize_uvs(const SurfaceMesh& mesh, std::span<const float> uvs,
   const std::size_t texels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
   out.triangle.assign(texels, -1);
   out.barycentric.assign(texels * 3, 0.f);
-  const std::size_t report_every = std::max<std::size_t>(1, m / 64);
-  for (std::size_t t = 0; t < m; ++t) {
-    if (t % report_every == 0) progress.report(static_cast<double>(t) / static_cast<double>(m));
-    // Corners in texel units.
-    double px[3], py[3];
-    for (int k = 0; k < 3; ++k) {
-      px[k] = static_cast<double>(uvs[t * 6 + 2 * k]) * width;
-      py[k] = static_cast<double>(uvs[t * 6 + 2 * k + 1]) * height;
-    }
-    const double area = (px[1] - px[0]) * (py[2] - py[0]) - (px[2] - px[0]) * (py[1] - py[0]);
-    if (!(std::fabs(area) > 1e-12)) continue;  // degenerate in UV space: covers no texel centre
-    const int x0 = std::max(0, static_cast<int>(std::floor(std::min({px[0], px[1], px[2]}) - 0.5)));
-    const int x1 = std::min(width - 1, static_cast<int>(std::ceil(std::max({px[0], px[1], px[2]}) - 0.5)));
-    const int y0 = std::max(0, static_cast<int>(std::floor(std::min({py[0], py[1], py[2]}) - 0.5)));
-    const int y1 = std::min(height - 1, static_cast<int>(std::ceil(std::max({py[0], py[1], py[2]}) - 0.5)));
-    const double eps = 1e-9;
-    for (int y = y0; y <= y1; ++y) {
-      const double cy = y + 0.5;
-      for (int x = x0; x <= x1; ++x) {
-        const double cx = x + 0.5;
-        const double w0 = ((px[1] - cx) * (py[2] - cy) - (px[2] - cx) * (py[1] - cy)) / area;
-        const double w1 = ((px[2] - cx) * (py[0] - cy) - (px[0] - cx) * (py[2] - cy)) / area;
-        const double w2 = 1.0 - w0 - w1;
-        if (w0 < -eps || w1 < -eps || w2 < -eps) continue;
-        const std::size_t i = static_cast<std::size_t>(y) * width + x;
-        if (out.triangle[i] >= 0) continue;  // the lower triangle index keeps the texel
-        out.triangle[i] = static_cast<std::int32_t>(t);
-        out.barycentric[3 * i] = static_cast<float>(w0);
-        out.barycentric[3 * i + 1] = static_cast<float>(w1);
-        out.barycentric[3 * i + 2] = static_cast<float>(w2);
-      }
-    }
-  }
-  progress.report(1.0);
+
+  // Bands of rows; each band lists the triangles touching it in ascending order, so "the lower
+  // triangle keeps the texel" holds band by band whatever the thread count.
+  const int band_rows = std::max(1, std::min(64, height / 16));
+  const int bands = (height + band_rows - 1) / band_rows;
+  std::vector<TexelTriangle> geometry(m);
+  std::vector<std::uint8_t> usable(m);
+  tbb::parallel_for(std::size_t{0}, m, [&](std::size_t t) { usable[t] = to_texels(uvs, t, width, height, geometry[t]); });
+  std::vector<std::size_t> band_start(static_cast<std::size_t>(bands) + 1, 0);
+  for (std::size_t t = 0; t < m; ++t)
+    if (usable[t])
+      for (int b = geometry[t].y0 / band_rows; b <= geometry[t].y1 / band_rows; ++b) ++band_start[static_cast<std::size_t>(b) + 1];
+  for (int b = 0; b < bands; ++b) band_start[static_cast<std::size_t>(b) + 1] += band_start[static_cast<std::size_t>(b)];
+  std::vector<std::int32_t> band_triangles(band_start.back());
+  std::vector<std::size_t> fill(band_start.begin(), band_start.end() - 1);
+  for (std::size_t t = 0; t < m; ++t)
+    if (usable[t])
+      for (int b = geometry[t].y0 / band_rows; b <= geometry[t].y1 / band_rows; ++b)
+        band_triangles[fill[static_cast<std::size_t>(b)]++] = static_cast<std::int32_t>(t);
+
+  parallel_for_reporting(static_cast<std::size_t>(bands), progress, [&](std::size_t b) {
+    const int row0 = static_cast<int>(b) * band_rows, row1 = std::min(height, row0 + band_rows);
+    for (std::size_t k = band_start[b]; k < band_start[b + 1]; ++k)
+      cover_rows(geometry[static_cast<std::size_t>(band_triangles[k])], band_triangles[k], row0, row1, out);
+  });
   return out;
 }
 
@@ -69,61 +119,16 @@ std::vector<float> bake_vertex_field(const SurfaceMesh& mesh, const TexelCoverag
     throw InvalidInput("field has " + std::to_string(per_vertex.size()) + " values for " +
                        std::to_string(mesh.vertex_count()) + " vertices");
   std::vector<float> out(coverage.triangle.size(), 0.f);
-  for (std::size_t i = 0; i < out.size(); ++i) {
-    const std::int32_t t = coverage.triangle[i];
-    if (t < 0) continue;
-    const Triangle& tri = mesh.triangle(static_cast<std::size_t>(t));
-    out[i] = coverage.barycentric[3 * i] * per_vertex[tri[0]] + coverage.barycentric[3 * i + 1] * per_vertex[tri[1]] +
-             coverage.barycentric[3 * i + 2] * per_vertex[tri[2]];
-  }
-  return out;
-}
-
-void dilate(TexelImage& image, const TexelCoverage& coverage, int margin) {
-  if (margin < 0 || margin > 4096) throw InvalidInput("margin must be in [0, 4096] texels");
-  const int w = image.width, h = image.height;
-  std::vector<std::uint8_t> filled(coverage.triangle.size());
-  for (std::size_t i = 0; i < filled.size(); ++i) filled[i] = coverage.triangle[i] >= 0;
-  std::vector<std::size_t> ring;
-  for (int pass = 0; pass < margin; ++pass) {
-    ring.clear();
-    for (int y = 0; y < h; ++y)
-      for (int x = 0; x < w; ++x) {
-        const std::size_t i = image.texel(x, y);
-        if (filled[i]) continue;
-        bool near = false;
-        for (int dy = -1; dy <= 1 && !near; ++dy)
-          for (int dx = -1; dx <= 1 && !near; ++dx) {
-            const int nx = x + dx, ny = y + dy;
-            near = nx >= 0 && ny >= 0 && nx < w && ny < h && filled[image.texel(nx, ny)];
-          }
-        if (near) ring.push_back(i);
-      }
-    if (ring.empty()) break;
-    // Values of this ring come only from texels filled before the pass: the order of the
-    // scan does not matter.
-    for (auto& plane : image.channels) {
-      std::vector<float> values(ring.size());
-      for (std::size_t r = 0; r < ring.size(); ++r) {
-        const int x = static_cast<int>(ring[r] % w), y = static_cast<int>(ring[r] / w);
-        double sum = 0;
-        int count = 0;
-        for (int dy = -1; dy <= 1; ++dy)
-          for (int dx = -1; dx <= 1; ++dx) {
-            const int nx = x + dx, ny = y + dy;
-            if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
-            const std::size_t j = image.texel(nx, ny);
-            if (filled[j]) {
-              sum += plane[j];
-              ++count;
-            }
-          }
-        values[r] = static_cast<float>(sum / count);
-      }
-      for (std::size_t r = 0; r < ring.size(); ++r) plane[ring[r]] = values[r];
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, out.size(), 4096), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t i = r.begin(); i != r.end(); ++i) {
+      const std::int32_t t = coverage.triangle[i];
+      if (t < 0) continue;
+      const Triangle& tri = mesh.triangle(static_cast<std::size_t>(t));
+      out[i] = coverage.barycentric[3 * i] * per_vertex[tri[0]] + coverage.barycentric[3 * i + 1] * per_vertex[tri[1]] +
+               coverage.barycentric[3 * i + 2] * per_vertex[tri[2]];
     }
-    for (std::size_t i : ring) filled[i] = 1;
-  }
+  });
+  return out;
 }
 
 }  // namespace corrode

@@ -2,7 +2,8 @@
 //
 // Texel (x, y) has its centre at u = (x + 0.5) / width, v = (y + 0.5) / height (row 0 at v
 // near 0, Blender's convention). A centre inside several triangles (overlapping UVs) takes the
-// lowest triangle index, so the result is the same on every run and thread count.
+// lowest triangle index, so the result is the same on every run and thread count. Bands of rows
+// are rasterized in parallel, each band visiting its triangles in index order.
 #pragma once
 
 #include <cstdint>
@@ -29,10 +30,5 @@ TexelCoverage rasterize_uvs(const SurfaceMesh& mesh, std::span<const float> uvs,
 // A per-vertex field at every covered texel (barycentric interpolation); 0 elsewhere.
 std::vector<float> bake_vertex_field(const SurfaceMesh& mesh, const TexelCoverage& coverage,
                                      std::span<const float> per_vertex);
-
-// Pads every channel of `image` outwards from the covered texels by `margin` texels: each pass
-// gives every empty texel next to filled ones (8-neighbourhood) the mean of those neighbours, so
-// mip-mapping and bilinear filtering near island borders read the island's own values.
-void dilate(TexelImage& image, const TexelCoverage& coverage, int margin);
 
 }  // namespace corrode

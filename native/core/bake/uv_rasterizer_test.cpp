@@ -4,6 +4,7 @@
 
 #include <limits>
 
+#include "core/bake/margin_padding.h"
 #include "core/util/errors.h"
 
 namespace corrode {
@@ -29,6 +30,20 @@ TEST(UvRasterizer, CoversExactlyTheIslandAndInterpolates) {
   const std::vector<float> field{0, 1, 1, 0};
   const std::vector<float> baked = bake_vertex_field(s.mesh, c, field);
   for (int x = 0; x < 4; ++x) EXPECT_NEAR(baked[x], (x + 0.5) / 8 * 2, 1e-6);
+}
+
+TEST(UvRasterizer, UvsFarOutsideTheSquareCoverNothingAndDoNotOverflow) {
+  HalfSquare s;
+  s.uvs = {1e27f, 1e27f, 2e27f, 1e27f, 2e27f, 2e27f, /**/ -1e27f, -1e27f, 0.5f, 0.5f, -2e27f, 1e27f};
+  const TexelCoverage c = cover(s, 8, 8);
+  // The first triangle lies far off the square; the second one crosses it and covers texels.
+  int covered_by_first = 0, covered_by_second = 0;
+  for (std::int32_t t : c.triangle) {
+    covered_by_first += t == 0;
+    covered_by_second += t == 1;
+  }
+  EXPECT_EQ(covered_by_first, 0);
+  EXPECT_GT(covered_by_second, 0);
 }
 
 TEST(UvRasterizer, RowZeroIsTheBottomOfTheImage) {

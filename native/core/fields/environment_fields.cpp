@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <string>
 
@@ -60,8 +61,14 @@ void validate(const FieldSettings& s) {
   check_scale("max_accessibility", s.max_accessibility);
 }
 
+// Saturating at float's range: curvatures of sub-micrometre triangles (1/m^2 beyond 1e38) would
+// otherwise turn into infinities the host stores and the tendency normalisation turns into NaN.
 std::vector<float> to_float(const std::vector<double>& values) {
-  return {values.begin(), values.end()};
+  constexpr double kLargest = std::numeric_limits<float>::max();
+  std::vector<float> out(values.size());
+  for (std::size_t i = 0; i < values.size(); ++i)
+    out[i] = std::isnan(values[i]) ? 0.f : static_cast<float>(std::clamp(values[i], -kLargest, kLargest));
+  return out;
 }
 
 }  // namespace

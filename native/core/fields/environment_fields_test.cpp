@@ -51,6 +51,31 @@ TEST(EnvironmentFields, EveryFieldHasOneValuePerVertex) {
   }
 }
 
+TEST(EnvironmentFields, CurvaturesOfTinyMeshesSaturateInsteadOfOverflowing) {
+  // A torus 1e-25 m across has Gaussian curvatures near 1e50 / m^2, beyond float: the fields
+  // hold the largest float instead of infinity (found by fuzzing, tests/fuzz/fuzz_fields.cpp).
+  const SurfaceMesh torus = shapes::torus(1.0, 0.3, 16, 8);
+  std::vector<Vec3> positions = torus.positions();
+  for (Vec3& p : positions) p *= 1e-25;
+  const SurfaceMesh tiny(positions, torus.triangles());
+  FieldSettings settings;
+  settings.currents = {{{1, 0, 0}, 1.0, 15.0}};
+  settings.accessibility_rays = 4;
+  settings.current_samples = 4;
+  for (const double radius : {0.0, 1e-25}) {
+    settings.curvature_radius = radius;
+    const EnvironmentFields f = fields_of(tiny, settings);
+    bool saturated = false;
+    for (const auto* field : {&f.curvature_max, &f.curvature_gaussian, &f.curvature_mean, &f.accessibility,
+                              &f.orientation, &f.salt, &f.current[0]})
+      for (const float x : *field) {
+        ASSERT_TRUE(std::isfinite(x));
+        saturated |= std::abs(x) == std::numeric_limits<float>::max();
+      }
+    EXPECT_TRUE(saturated);
+  }
+}
+
 TEST(EnvironmentFields, DefaultsScaleWithTheBoundingDiagonal) {
   const SurfaceMesh box = shapes::box(3.0, 4.0, 12.0, 2);  // diagonal 13
   const EnvironmentFields f = fields_of(box, {});

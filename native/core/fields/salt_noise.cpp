@@ -38,8 +38,11 @@ double grad(int hash, double x, double y, double z) {
 
 // Integer lattice cell and fraction of a coordinate; the cell wraps at 256, the period of the table.
 int lattice(double x, double& fraction) {
-  const double cell = std::floor(std::clamp(x, -4.0e15, 4.0e15));
-  fraction = x - cell;
+  // Beyond 4e15 cells (a scale absurdly small for the mesh) the noise stays at the clamp, and the
+  // fraction is taken from the clamped value so it stays in [0, 1).
+  const double clamped = std::clamp(x, -4.0e15, 4.0e15);
+  const double cell = std::floor(clamped);
+  fraction = clamped - cell;
   return static_cast<int>(static_cast<std::int64_t>(cell) & 255);
 }
 

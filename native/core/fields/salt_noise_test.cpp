@@ -119,6 +119,21 @@ TEST(SaltNoise, ScalingMeshAndScaleTogetherChangesNothing) {
   for (std::size_t i = 0; i < base.size(); ++i) ASSERT_NEAR(other[i], base[i], 1e-5f);
 }
 
+TEST(SaltNoise, AbsurdlySmallScalesStayFiniteAndInRange) {
+  // A scale of 1e-30 m puts the points ~1e28 cells out: the noise saturates rather than
+  // turning into NaN (found by fuzzing, tests/fuzz).
+  const SurfaceMesh mesh = shapes::plane(0.1, 4);
+  for (const double scale : {1e-30, 1e-300, 5e-324}) {
+    for (const float s : salt_of(mesh, scale, 4)) {
+      ASSERT_TRUE(std::isfinite(s)) << scale;
+      ASSERT_GE(s, 0.0f);
+      ASSERT_LE(s, 1.0f);
+    }
+  }
+  const SolidNoise noise(4);
+  EXPECT_TRUE(std::isfinite(noise.fractal({1e300, -1e300, 3e20})));
+}
+
 TEST(SaltNoise, RejectsBadScaleAndSettings) {
   const SurfaceMesh mesh = shapes::plane(1, 2);
   EXPECT_THROW(salt_of(mesh, 0, 1), InvalidInput);

@@ -30,6 +30,11 @@ void SurfaceMesh::validate() const {
       message << "vertex " << v << " has a non-finite coordinate";
       throw InvalidInput(message.str());
     }
+    if (std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)}) > kMaxCoordinate) {
+      std::ostringstream message;
+      message << "vertex " << v << " has a coordinate beyond " << kMaxCoordinate << " m";
+      throw InvalidInput(message.str());
+    }
   }
   const std::size_t n = positions_.size();
   for (std::size_t t = 0; t < triangles_.size(); ++t) {

@@ -22,8 +22,13 @@ using Triangle = std::array<std::uint32_t, 3>;
 
 class SurfaceMesh {
  public:
+  // Largest coordinate magnitude accepted, metres. Ray queries run in float32 and Embree takes
+  // only rays whose origin lies within 1.8e18 (it asserts, or drops them, beyond).
+  static constexpr double kMaxCoordinate = 1e15;
+
   // Takes the arrays and validates them: at least one vertex and one triangle, finite
-  // coordinates, indices in range. Throws InvalidInput with a message naming the first bad item.
+  // coordinates no larger than kMaxCoordinate, indices in range. Throws InvalidInput with a
+  // message naming the first bad item.
   // Triangles that repeat a vertex or have zero area are kept (indices stay aligned with the
   // host's) but flagged degenerate and skipped by every geometric operator.
   SurfaceMesh(std::vector<Vec3> positions, std::vector<Triangle> triangles);

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "core/util/errors.h"
 
@@ -26,6 +27,24 @@ TEST(SurfaceMesh, RefusesEmptyNonFiniteAndOutOfRangeInput) {
   } catch (const InvalidInput& e) {
     EXPECT_NE(std::string(e.what()).find("vertex 1"), std::string::npos) << e.what();
   }
+}
+
+TEST(SurfaceMesh, RefusesCoordinatesBeyondTheFloatRangeOfRayQueries) {
+  // float64 input beyond float32's range used to pass, then fail later with messages about
+  // accessibility radii or UV layouts (tests/python/test_bad_input.py).
+  const double big = 1e300;
+  try {
+    SurfaceMesh({{0, 0, 0}, {big, 0, 0}, {0, big, 0}}, {{{0, 1, 2}}});
+    FAIL() << "1e300 accepted";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("vertex 1 has a coordinate beyond"), std::string::npos) << e.what();
+  }
+  // 1e20 passed too, then tripped an assertion in Embree (rays from beyond 1.8e18 m; found by
+  // fuzzing, tests/fuzz/fuzz_fields.cpp).
+  EXPECT_THROW(SurfaceMesh({{0, 0, 0}, {1, 0, 0}, {0, 1, -1e20}}, {{{0, 1, 2}}}), InvalidInput);
+  const SurfaceMesh large({{0, 0, 0}, {1e15, 0, 0}, {0, 1e15, 0}}, {{{0, 1, 2}}});
+  EXPECT_TRUE(std::isfinite(large.triangle_area(0)));
+  EXPECT_FALSE(large.is_degenerate(0));
 }
 
 TEST(SurfaceMesh, ConnectivityNormalsAndBoundary) {

@@ -19,6 +19,8 @@ Steps, each a bpy.app.timers callback so the window keeps drawing between them:
      Objects: its sub-panels must draw (a probe child panel counts), corrode.simulate invoked
      modally and left to finish; attributes, packed maps and report checked
      -> OUTDIR/corrode_atmospheric.png
+  8. corrode.bake invoked modally on the bolt from the sidebar; its files and the baked Corrode
+     Rust material checked -> OUTDIR/corrode_baked.png
 Results go to OUTDIR/ui_result.json; Blender quits with 0 when every check passed, else 1.
 """
 
@@ -569,6 +571,47 @@ def s_atm_wait():
 def s_atm_shot():
     ok, path = screenshot("corrode_atmospheric.png")
     check("screenshot corrode_atmospheric.png", ok, path)
+    state["step"] = "bake_invoke"
+    return 0.3
+
+
+def s_bake_invoke():
+    window, area, region, ui = view3d()
+    bolt = bpy.data.objects["Bolt"]
+    state["bake_dir"] = os.path.join(OUTDIR, "bake_bolt")
+    ctx = {"window": window, "screen": window.screen, "area": area, "region": ui,
+           "active_object": bolt, "object": bolt}
+    result = call(bpy.ops.corrode.bake, ctx, 'INVOKE_DEFAULT', directory=state["bake_dir"],
+                  resolution=512, formats={'PNG', 'EXR'})
+    check("Bake Maps from the sidebar starts a modal bake", result == {'RUNNING_MODAL'}, result)
+    running = state["operators"].active_runs
+    check("the modal run is a bake", bool(running) and running[-1].kind == "bake", [r.kind for r in running])
+    state["step"] = "bake_wait"
+    state["t0"] = time.time()
+    return 0.2
+
+
+def s_bake_wait():
+    if state["operators"].active_runs:
+        if time.time() - state["t0"] > 300:
+            check("modal bake finishes", False, "still running after 300 s")
+            finish()
+        return 0.2
+    bolt = bpy.data.objects["Bolt"]
+    files = sorted(os.listdir(state["bake_dir"])) if os.path.isdir(state["bake_dir"]) else []
+    check("modal bake wrote the maps", "Bolt_base_color.png" in files and "Bolt_rust.exr" in files, files)
+    names = [s.material.name for s in bolt.material_slots if s.material]
+    check("baked material shown", names and all(n == "Corrode Rust Bolt" for n in names), names)
+    check("bake took", True, f"{time.time() - state['t0']:.1f} s")
+    area = view3d()[1]
+    area.tag_redraw()
+    state["step"] = "bake_shot"
+    return 20.0
+
+
+def s_bake_shot():
+    ok, path = screenshot("corrode_baked.png")
+    check("screenshot corrode_baked.png", ok, path)
     finish()
 
 
@@ -576,7 +619,8 @@ STEPS = {"setup": s_setup, "tab": s_tab, "invoke_cancel": s_invoke_cancel,
          "wait_cancel": s_wait_cancel, "invoke": s_invoke, "wait": s_wait, "shot": s_shot,
          "preview_shot": s_preview_shot, "sw_invoke": s_sw_invoke, "sw_wait": s_sw_wait,
          "sw_shot": s_sw_shot, "atm_setup": s_atm_setup, "atm_invoke": s_atm_invoke,
-         "atm_wait": s_atm_wait, "atm_shot": s_atm_shot}
+         "atm_wait": s_atm_wait, "atm_shot": s_atm_shot, "bake_invoke": s_bake_invoke,
+         "bake_wait": s_bake_wait, "bake_shot": s_bake_shot}
 
 
 # A header-less, empty probe panel in the Corrode tab counts draws: panels only draw while

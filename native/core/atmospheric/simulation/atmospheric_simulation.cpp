@@ -32,6 +32,9 @@ void validate(const AtmosphericSettings& s) {
           "metal roughness must be in [0, 1]");
   require(std::isfinite(s.roughness_factor) && s.roughness_factor >= 1 && s.roughness_factor <= 100,
           "roughness factor must be in [1, 100]");
+  // The walk takes galvanic factors up to 1e4 (corrosion_walk.cpp): a larger clamp would fail
+  // there, after the contact search, only when a small part touches a huge nobler one.
+  require(s.galvanic.max_factor >= 1 && s.galvanic.max_factor <= 1e4, "max galvanic factor must be in [1, 1e4]");
 }
 
 Progress::Span span(Progress& p, double a, double b, const char* stage) { return Progress::Span(p, a, b, stage); }
@@ -137,7 +140,9 @@ AtmosphericResult simulate_atmospheric(const SurfaceMesh& mesh, std::span<const 
     const float* b = surface.barycentric(k);
     const bool rusted = w.state[k] != TexelState::Clean;
     for (int c = 0; c < 3; ++c) {
-      const double wt = b[c] * surface.area(k);
+      // A centre on an edge has a corner weight a rounding below 0: as 0, so every vertex value
+      // stays a convex mean of texels (else a vertex of such weights alone averages out of range).
+      const double wt = std::max(0.0, static_cast<double>(b[c])) * surface.area(k);
       weight[tri[c]] += wt;
       for (int ch = 0; ch < kAge; ++ch) sum[ch][tri[c]] += wt * maps.channels[ch][i];
       if (rusted) {

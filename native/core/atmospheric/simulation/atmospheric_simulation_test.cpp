@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "core/atmospheric/surface/uv_test_meshes.h"
 #include "core/mesh/shape_generators.h"
@@ -111,6 +112,103 @@ TEST(AtmosphericSimulation, RefusesBadSettingsAndMasks) {
   s.scratch.clear();
   s.porosity = 2;
   EXPECT_THROW(run(m, s), InvalidInput);
+}
+
+// Every vertex value finite and in its range, the mass balance kept.
+void expect_sane(const uv_test::UvMesh& m, const AtmosphericSettings& s, const AtmosphericResult& r) {
+  ASSERT_EQ(r.vertex_values.size(), r.vertex_names.size());
+  for (std::size_t c = 0; c < r.vertex_names.size(); ++c) {
+    const std::string& name = r.vertex_names[c];
+    ASSERT_EQ(r.vertex_values[c].size(), m.mesh.vertex_count());
+    for (const float x : r.vertex_values[c]) {
+      ASSERT_TRUE(std::isfinite(x)) << name;
+      if (name == "loss") {
+        EXPECT_GE(x, 0.f);
+        EXPECT_LE(x, s.thickness * (1 + 1e-6));
+      } else if (name != "age") {
+        EXPECT_GE(x, 0.f) << name;
+        EXPECT_LE(x, 1.f + 1e-6f) << name;
+      }
+    }
+  }
+  if (!r.report.exhausted) {
+    EXPECT_NEAR(r.report.lost_mass_g, r.report.target_mass_g, 1e-6 * r.report.target_mass_g);
+  }
+}
+
+// Inputs found by fuzzing (tests/fuzz/fuzz_atmospheric.cpp): small meshes with repeated
+// corners, overlapping and folded UV islands.
+TEST(AtmosphericSimulation, CrowdedSeamsDoNotLeaveTheWalkWithoutAClearTexel) {
+  // Rows of texels full before every seam link fitted were one-sided, so the walk's count of
+  // clean neighbours drifted and a spread drew from an empty list (a wild write).
+  const uv_test::UvMesh m{
+      SurfaceMesh({{0, 0, 0}, {0.5, 0, 0}, {1, 0, 0}, {0, -0.0625, -0.0625}, {-0.0625, 0.6875, 0.5}, {0, 1, 0.0625},
+                   {2.375, 1, 0}, {0.5, 1, 0}, {1, 1, 0}},
+                  {{{0, 1, 4}}, {{0, 4, 3}}, {{1, 2, 5}}, {{1, 5, 6}}, {{0, 0, 0}}, {{3, 7, 6}}, {{4, 5, 0}}, {{7, 8, 4}}}),
+      {0.0625f, 0.0625f, 0.5f,     0.0625f, 0.75f,    0.53125f, 0.0625f, 0.0625f, 0.5f,     0.5f,    0.0625f, 0.5f,
+       0.5f,    0.0625f, 0.9375f,  0.0625f, 0.9375f,  0.5f,     0.5f,    0.0625f, 0.15625f, 0.34375f, 0.5f,   0.5f,
+       0.0625f, 0.5f,    0.03125f, 0.0625f, 0.15625f, 0.03125f, 0.15625f, 0.125f, 0.09375f, 0.125f, 0.21875f, 0.09375f,
+       0.21875f, 0.1875f, 0.125f,  0.15625f, 0.25f,   0.125f,   0.25f,   0.21875f, 0.0625f, 0.0625f, 0.5f,    0.5f}};
+  AtmosphericSettings s;
+  s.resolution = 44;
+  s.years = 7.21569;
+  s.law = CorrosionLaw::iso9224(72.1569, 0.360784);
+  s.thickness = 0.000361765;
+  s.start_points = 1;
+  s.add_start_points = false;
+  s.time_step = 0.360588;
+  s.delta_spread = 0.0627451;
+  s.k_ext = 1.56863;
+  s.galvanic.nobility = 0.752941;
+  s.differential_aeration = false;
+  s.porosity = 0.0627451;
+  s.metal_roughness = 0.117647;
+  s.roughness_factor = 1.61765;
+  s.seed = 65535;
+  expect_sane(m, s, run(m, s));
+}
+
+TEST(AtmosphericSimulation, VertexValuesStayConvexMeansOfTheirTexels) {
+  // Texel centres on a triangle's edge carry a corner weight a rounding below 0; a vertex reached
+  // by such weights alone averaged to a negative lepidocrocite share.
+  const uv_test::UvMesh m{
+      SurfaceMesh({{-0.5, -0.5, -0.5}, {0.5, -0.5, -0.5}, {-0.5, 0.5, -0.5}, {0.5, 0.5, -0.5}, {-0.5, -0.5, 0.5},
+                   {0.5, 0.5, 0}, {0.125, 0.0625, 0.0625}, {0.125, 0.1875, 0.25}},
+                  {{{5, 6, 5}}, {{7, 6, 0}}, {{1, 7, 1}}, {{5, 4, 2}}, {{6, 3, 3}}, {{6, 7, 0}}, {{4, 2, 2}}, {{4, 6, 1}},
+                   {{3, 5, 3}}, {{7, 7, 0}}, {{0, 7, 0}}, {{0, 7, 0}}}),
+      {0.46875f, 0.25f,     0.25f,    0.46875f, 0.5f,     0.25f,    0.71875f, 0.25f,    0.5f,     0.46875f, 0.46875f,
+       0.25f,    0.96875f,  0.25f,    0.f,      0.f,      0.f,      0.21875f, 0.71875f, 0.f,      0.f,      0.71875f,
+       0.25f,    0.5f,      0.46875f, 0.5f,     0.25f,    0.71875f, 0.5f,     0.5f,     0.71875f, 0.5f,     0.5f,
+       0.71875f, 0.75f,     0.5f,     0.71875f, 0.75f,    0.5f,     0.96875f, 0.5f,     0.75f,    0.71875f, 0.f,
+       0.f,      0.875f,    0.f,      0.f,      0.90625f, 0.03125f, 0.f,      0.5625f,  0.f,      0.90625f, 0.f,
+       0.0625f,  0.1875f,   0.f,      0.03125f, 0.71875f, 0.5f,     0.5f,     0.71875f, 0.75f,    0.5f,     0.71875f,
+       0.75f,    0.5f,      0.96875f, 0.5f,     0.75f,    0.71875f}};
+  AtmosphericSettings s;
+  s.resolution = 32;
+  s.years = 10.0392;
+  s.law = CorrosionLaw::power(100, 0.501961);
+  s.thickness = 0.00119427;
+  s.pitting = true;
+  s.pitting_factor = 11.1294;
+  s.pit_share = 0.0509804;
+  s.time_step = 0.981765;
+  s.delta_spread = 0.501961;
+  s.aeration.jump = 0.25098;
+  s.aeration.rays = 2;
+  s.metal_roughness = 0.25098;
+  s.roughness_factor = 2.99608;
+  s.seed = 720896;
+  expect_sane(m, s, run(m, s));
+}
+
+TEST(AtmosphericSimulation, RefusesUvsFarOutsideTheSquare) {
+  auto m = uv_test::uv_plane(1.0, 2);
+  m.uvs[3] = 1e27f;  // would overflow texel indices
+  AtmosphericSettings s;
+  s.resolution = 32;
+  EXPECT_THROW(run(m, s), InvalidInput);
+  m.uvs[3] = 5e3f;  // far, but harmless: the other triangles still hold texels
+  EXPECT_NO_THROW(run(m, s));
 }
 
 TEST(AtmosphericSimulation, CancelledRunsThrow) {

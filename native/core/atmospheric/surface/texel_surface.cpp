@@ -18,6 +18,7 @@ namespace {
 
 // A texel has at most 8 UV neighbours; seams add a few (a texel can face two across a corner).
 constexpr std::size_t kMaxNeighbours = 24;
+constexpr float kMaxUv = 1e4f;  // largest |u| or |v| accepted
 
 bool share_vertex(const Triangle& a, const Triangle& b) {
   for (std::uint32_t x : a)
@@ -38,6 +39,12 @@ TexelSurface::TexelSurface(const SurfaceMesh& mesh, std::span<const float> uvs, 
                            Progress::Span progress) {
   if (resolution < 8 || resolution > 16384)
     throw InvalidInput("map resolution must be in [8, 16384] texels per side, got " + std::to_string(resolution));
+  // UVs far outside the unit square hold no texel, and in texel units they must stay well inside
+  // an int (texel indices, windows): anything beyond +-1e4 is refused rather than overflowed.
+  for (std::size_t i = 0; i < uvs.size(); ++i)
+    if (!(std::fabs(uvs[i]) <= kMaxUv))
+      throw InvalidInput("uv of triangle " + std::to_string(i / 6) + " is " +
+                         (std::isfinite(uvs[i]) ? "beyond +-1e4" : "not finite"));
   Progress::Span raster(progress.progress(), progress.begin(), progress.begin() + 0.4 * (progress.end() - progress.begin()),
                         progress.stage());
   coverage_ = rasterize_uvs(mesh, uvs, resolution, resolution, raster);
@@ -93,7 +100,9 @@ void TexelSurface::build_texels(const SurfaceMesh& mesh) {
     if (!texels_of_triangle(t).empty() || mesh.is_degenerate(t)) continue;
     const float* c = &uvs_[t * 6];
     const double px = (c[0] + c[2] + c[4]) / 3.0, py = (c[1] + c[3] + c[5]) / 3.0;
-    const int cx = static_cast<int>(std::floor(px)), cy = static_cast<int>(std::floor(py));
+    // Clamped before the cast: a UV far outside the square must not overflow an int.
+    const int cx = static_cast<int>(std::clamp(std::floor(px), -8.0, w + 8.0));
+    const int cy = static_cast<int>(std::clamp(std::floor(py), -8.0, h + 8.0));
     std::int64_t best = -1;
     double best_d = std::numeric_limits<double>::infinity();
     bool best_shares = false;
@@ -140,7 +149,8 @@ void TexelSurface::build_texels(const SurfaceMesh& mesh) {
 std::int64_t TexelSurface::nearest_texel_on(std::uint32_t t, double px, double py) const {
   // Search a growing window around the point for the nearest texel centre on triangle t.
   const int w = coverage_.width, h = coverage_.height;
-  const int cx = static_cast<int>(std::floor(px)), cy = static_cast<int>(std::floor(py));
+  const int cx = static_cast<int>(std::clamp(std::floor(px), -8.0, w + 8.0));
+  const int cy = static_cast<int>(std::clamp(std::floor(py), -8.0, h + 8.0));
   for (int radius = 1; radius <= 2; ++radius) {
     std::int64_t best = -1;
     double best_d = std::numeric_limits<double>::infinity();
@@ -272,8 +282,27 @@ void TexelSurface::build_neighbours(const SurfaceMesh& mesh, std::span<const flo
   for (std::size_t k = 0; k < n; ++k) neighbour_start_[k + 1] = neighbour_start_[k] + sizes[k];
   neighbour_index_.resize(neighbour_start_[n]);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const tbb::blocked_range<std::size_t>& range) {
-    for (std::size_t k = range.begin(); k != range.end(); ++k) build_row(k, &neighbour_index_[neighbour_start_[k]]);
+    for (std::size_t k = range.begin(); k != range.end(); ++k) build_row(k, neighbour_index_.data() + neighbour_start_[k]);
   });
+  // Every link both ways: the walk keeps a texel's count of clean neighbours by the rows of the
+  // texels around it, so a one-sided link (a row full before all its seam links fit) would leave
+  // a texel on the frontier with no clean neighbour to spread to. One-sided links are dropped.
+  {
+    const auto links = [&](std::uint32_t from, std::uint32_t to) {
+      const auto row = neighbours(from);
+      return std::find(row.begin(), row.end(), to) != row.end();
+    };
+    std::vector<std::size_t> start(n + 1, 0);
+    std::vector<std::uint32_t> index;
+    index.reserve(neighbour_index_.size());
+    for (std::size_t k = 0; k < n; ++k) {
+      for (const std::uint32_t j : neighbours(k))
+        if (links(j, static_cast<std::uint32_t>(k))) index.push_back(j);
+      start[k + 1] = index.size();
+    }
+    neighbour_start_.swap(start);
+    neighbour_index_.swap(index);
+  }
   // Links across seams that UV neighbourhoods did not already hold, each pair once.
   seam_links_ = 0;
   for (std::size_t k = 0; k < n; ++k)

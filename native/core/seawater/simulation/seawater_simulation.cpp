@@ -133,14 +133,18 @@ std::vector<std::uint32_t> seeds_by_position(std::span<const Vec3> positions, st
   std::vector<std::uint32_t> out;
   for (std::size_t i = 0; i < picks.size() && out.size() < count; ++i) out.push_back(picks[i].node);
   if (out.size() < count) {
+    // The nodes already chosen drop to the lowest finite tendency (select_seeds refuses
+    // non-finite ones); a node chosen twice, possible only when that is also the cut, is dropped
+    // below.
     std::vector<float> rest(first_layer.begin(), first_layer.end());
-    for (std::uint32_t v : out) rest[v] = -std::numeric_limits<float>::infinity();
+    for (std::uint32_t v : out) rest[v] = std::numeric_limits<float>::lowest();
     SeedThreshold absolute;
     absolute.kind = SeedThreshold::Kind::Absolute;
-    absolute.value = std::nextafter(cut, -std::numeric_limits<float>::infinity());
+    absolute.value = std::nextafter(static_cast<double>(cut), -std::numeric_limits<double>::infinity());
     for (std::uint32_t v : select_seeds(rest, count - out.size(), absolute, seed)) out.push_back(v);
   }
   std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;
 }
 
@@ -164,6 +168,9 @@ SeawaterResult simulate_seawater(const SurfaceMesh& mesh, const std::vector<Surf
   graph_settings.seed = settings.seed;
   const SurfaceGraph graph(mesh, graph_settings);
   const double h = graph.spacing();
+  if (graph.node_count() == 0)
+    throw InvalidInput("seawater: spacing " + std::to_string(h) +
+                       " m is too coarse for this mesh: the surface graph has no nodes");
 
   // The tendencies under each current (sect. 4.2: recomputed when the current changes; they
   // differ only by the current term, so each is computed once).
@@ -298,8 +305,14 @@ SeawaterResult simulate_seawater(const SurfaceMesh& mesh, const std::vector<Surf
   for (std::size_t t = 0; t < kRustTypeCount; ++t) result.layer[t] = transfer.smooth(node_layer[t]);
   result.blister_height = transfer.smooth(height);
   result.age = transfer.nearest<float>(node_age);
-  // The layer order (seed 000 sect. 2): nothing above where no oxide lies below.
+  // The layer order (seed 000 sect. 2): nothing above where no oxide lies below. A vertex on no
+  // triangle (isolated, or only on degenerate ones) is not on the surface: it stays clean rather
+  // than reading the nearest node however far.
   for (std::size_t v = 0; v < mesh.vertex_count(); ++v) {
+    if (mesh.vertex_triangles(v).empty()) {
+      result.layer[0][v] = result.layer[1][v] = 0;
+      result.age[v] = -1;
+    }
     if (result.layer[0][v] > 0 || result.layer[1][v] > 0) continue;
     for (std::size_t t = 2; t < kRustTypeCount; ++t) result.layer[t][v] = 0;
     result.blister_height[v] = 0;

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 #include <limits>
+#include <string>
 #include <tbb/global_control.h>
 
 #include "core/mesh/shape_generators.h"
@@ -104,6 +105,36 @@ TEST(SeawaterSimulation, SeedsByIndexStillRun) {
   EXPECT_GT(r.history.back().rusted[0] + r.history.back().rusted[1], 0u);
 }
 
+TEST(SeawaterSimulation, MoreSeedsThanSeedCubesTakesTheRestUniformly) {
+  // One cube holds the whole mesh (huge seed cells, or far isolated vertices stretching the
+  // bounding box): the first seed comes from it, the others from the uniform fallback, which
+  // used to refuse the already chosen nodes' marker as a non-finite tendency (found by the
+  // bad-input suite, tests/python/test_bad_input.py).
+  const SurfaceMesh plane = shapes::plane(1.0, 8);
+  SeawaterSettings s = two_currents(6);
+  s.fields.accessibility_rays = 4;
+  s.fields.current_samples = 4;
+  s.spacing = 0.05;
+  s.seed_count = 6;
+  s.seed_cell_spacings = 1e6;
+  const SeawaterResult r = run(plane, s);
+  ASSERT_EQ(r.history.size(), 6u);
+  EXPECT_GT(oxide_vertices(r), 0u);
+
+  // An isolated vertex far away, being on no triangle, stays clean instead of taking the rust of
+  // the nearest node.
+  std::vector<Vec3> positions = plane.positions();
+  positions.push_back({50, 50, 50});
+  const SurfaceMesh with_isolated(positions, plane.triangles());
+  s = two_currents(6);
+  s.seed_count = 4;
+  s.spacing = 0.05;
+  const SeawaterResult isolated = run(with_isolated, s);
+  EXPECT_EQ(isolated.age.back(), -1.0f);
+  EXPECT_EQ(isolated.layer[0].back() + isolated.layer[1].back(), 0.0f);
+  EXPECT_GT(oxide_vertices(isolated), 0u);
+}
+
 TEST(SeawaterSimulation, RefusesAbsurdSettings) {
   const SurfaceMesh torus = shapes::torus(1.0, 0.3, 32, 12);
   SeawaterSettings s = two_currents(5);
@@ -121,6 +152,15 @@ TEST(SeawaterSimulation, RefusesAbsurdSettings) {
   s = two_currents(5);
   s.pit_trigger_deviations = std::numeric_limits<double>::infinity();
   EXPECT_THROW(run(torus, s), InvalidInput);
+  // A spacing far beyond the mesh leaves no graph nodes: said so, not as an internal error.
+  s = two_currents(5);
+  s.spacing = 1e9;
+  try {
+    run(torus, s);
+    FAIL() << "a graph without nodes accepted";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("too coarse"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -1,0 +1,121 @@
+"""One bake (corrode.bake), on the machinery of fields_run.
+
+    CORRODE_OT_bake (ui/bake_operators.py; invoke -> worker thread + modal timer, or execute)
+      -> BakeRun.prepare()  reads the evaluated mesh in object space with the UVs, split normals
+                            and MikkTSpace tangents of every corner, the rust_* layers and, after
+                            an atmospheric run, its texel maps (bake_geometry, bpy)
+      -> BakeRun.run()      corrode.sim.bake_maps into the chosen folder (no bpy)
+      -> BakeRun.commit()   loads the maps and switches the object to the baked Corrode Rust
+                            material (or the plain export material) on them; the report goes
+                            on Object.corrode[BAKE_REPORT_KEY].
+
+Files go only into the folder the user chose, named from the object's name made safe. The
+native baker writes each file only once it is complete, so a cancelled or failed bake changes
+neither the object nor the maps of an earlier bake that were already loaded.
+"""
+
+import os
+import time
+
+from . import bake_geometry, mesh_io
+from .fields_run import SimulationRun
+
+BAKE_REPORT_KEY = "bake_report"  # ID property on Object.corrode: the last bake's files and figures
+NOISE_SCALE_KEY = "corrode_noise_scale"  # object custom property the material's noise reads
+
+
+def resolve_directory(path, blend_path):
+    """The absolute folder for `path` ('//' is relative to the saved .blend). Raises MeshError."""
+    text = str(path or "").strip()
+    if not text:
+        raise mesh_io.MeshError("Choose a folder for the baked maps")
+    if text.startswith("//"):
+        if not blend_path:
+            raise mesh_io.MeshError(f"The folder '{text}' is relative to the .blend file, which has "
+                                    "never been saved: save it first or choose an absolute folder")
+        text = os.path.join(os.path.dirname(blend_path), text[2:])
+    return os.path.normpath(os.path.abspath(text))
+
+
+class BakeRun(SimulationRun):
+    kind = "bake"
+
+    def __init__(self, object_name, vertices, triangles, bake_kwargs, uvs, normals, tangents, layers,
+                 material='RENDER'):
+        super().__init__(object_name, vertices, triangles, bake_kwargs, occluders=[])
+        self.material = material
+        self.uvs = uvs
+        self.normals = normals
+        self.tangents = tangents
+        self.layers = layers
+        self.maps = None
+        self.seconds = 0.0
+
+    # --- main thread ---------------------------------------------------------------------
+
+    @classmethod
+    def prepare(cls, context, obj, directory, resolution=1024, margin=8, formats=("exr",), preset=None,
+                use_texel_maps=True, material='RENDER'):
+        """Read `obj` for a bake into `directory` (absolute, see resolve_directory; created when
+        missing). material: 'RENDER' (the Corrode Rust material on the maps) or 'EXPORT' (a plain
+        Principled BSDF for exporters). Raises mesh_io.MeshError with a message for the user."""
+        if material not in ('RENDER', 'EXPORT'):
+            raise mesh_io.MeshError(f"Unknown bake material {material!r}")
+        depsgraph = context.evaluated_depsgraph_get()
+        vertices, triangles, uvs, normals, tangents, _ = bake_geometry.read_geometry(obj, depsgraph)
+        layers = bake_geometry.read_layers(obj)
+        if use_texel_maps:
+            layers.update(bake_geometry.read_texel_maps(obj))
+        if not any(name != "age" for name in layers):
+            raise mesh_io.MeshError(f"'{obj.name}' has no rust to bake: run Simulate first")
+        if os.path.exists(directory) and not os.path.isdir(directory):
+            raise mesh_io.MeshError(f"'{directory}' is a file, not a folder")
+        try:
+            os.makedirs(directory, exist_ok=True)
+        except OSError as exc:
+            raise mesh_io.MeshError(f"Cannot create the folder '{directory}': {exc.strerror}") from None
+        detail = {}
+        if NOISE_SCALE_KEY in obj:  # the material's noise scale, so both draw the same edges
+            detail["noise_scale"] = float(obj[NOISE_SCALE_KEY])
+        kwargs = {"resolution": int(resolution), "margin": int(margin), "directory": directory,
+                  "name": obj.name, "formats": tuple(formats), "preset": preset, "detail": detail or None}
+        return cls(obj.name, vertices, triangles, kwargs, uvs, normals, tangents, layers, material)
+
+    def commit(self, objects):
+        """Load the maps and show the baked material; returns the kinds of the files written."""
+        from ..materials import export_material, rust
+
+        obj = self._target(objects)
+        if self.material == 'EXPORT':
+            export_material.show_export(obj, self.maps)
+        else:
+            rust.show_baked(obj, self.maps)
+        report = {"seconds": round(self.seconds, 3), "resolution": int(self.sim_kwargs["resolution"]),
+                  "folder": self.sim_kwargs["directory"]}
+        seen = set()
+        for kind, path in self.maps.items():  # one entry per file ("exr" aliases "layers")
+            if path not in seen:
+                seen.add(path)
+                report[f"file_{kind}"] = os.path.basename(path)
+        obj.corrode[BAKE_REPORT_KEY] = report
+        return list(self.maps)
+
+    # --- any thread ------------------------------------------------------------------------
+
+    def _simulate(self, sim):
+        start = time.perf_counter()
+        maps = sim.bake_maps(self.vertices, self.triangles, self.uvs, self.layers,
+                             corner_normals=self.normals, corner_tangents=self.tangents,
+                             progress=self._progress, **self.sim_kwargs)
+        if self._cancel.is_set():
+            raise sim.Cancelled("cancelled")
+        folder = os.path.realpath(self.sim_kwargs["directory"])
+        for kind, path in maps.items():
+            if os.path.dirname(os.path.realpath(path)) != folder or not os.path.isfile(path):
+                raise ValueError(f"the bake returned '{path}' for {kind}, outside {folder} or missing")
+        self.maps = dict(maps)
+        self.seconds = time.perf_counter() - start
+
+    def _discard(self):
+        self.maps = None
+

@@ -1,0 +1,127 @@
+// Blender's Noise Texture node, Fac output, 3D, distortion 0, lacunarity 2, normalized fBm.
+//
+// Follows Blender Cycles kernel/svm/noise.h (Perlin noise 3D: lookup3 hash of the lattice
+// corner, 12-direction gradients, quintic fade, noise_scale3 = 0.9820), kernel/svm/fractal_noise.h
+// (fBm octaves with fractional detail) and kernel/svm/noise_texture.h (p = vector * scale), which
+// are Apache-2.0. The arithmetic is done in float in the same order as Cycles, so that the
+// lattice cell and the fraction inside it (the part that float rounding can move) come out
+// bit-identical; the rest differs from Cycles only by float rounding (~1e-7).
+#include "core/appearance/blender_noise.h"
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+namespace corrode {
+
+namespace {
+
+inline std::uint32_t rotl(std::uint32_t x, int k) { return (x << k) | (x >> (32 - k)); }
+
+// Bob Jenkins' lookup3 "final" mix of three words, seeded for three keys (Cycles hash_uint3).
+inline std::uint32_t hash_lattice(std::uint32_t x, std::uint32_t y, std::uint32_t z) {
+  constexpr std::uint32_t seed = 0xdeadbeefu + (3u << 2) + 13u;
+  std::uint32_t a = seed + x, b = seed + y, c = seed + z;
+  c ^= b; c -= rotl(b, 14);
+  a ^= c; a -= rotl(c, 11);
+  b ^= a; b -= rotl(a, 25);
+  c ^= b; c -= rotl(b, 16);
+  a ^= c; a -= rotl(c, 4);
+  b ^= a; b -= rotl(a, 14);
+  c ^= b; c -= rotl(b, 24);
+  return c;
+}
+
+// The 16 gradient directions picked by the low 4 bits of a corner's hash: the 12 cube edges
+// (Perlin's improved noise), four of them twice. Entry h is (u, v) of Cycles' grad3 written out:
+// u = h < 8 ? x : y, v = h < 4 ? y : (h == 12 || h == 14 ? x : z), bit 0 negates u, bit 1 v.
+// A table instead of those selects keeps the hot loop free of unpredictable branches; the dot
+// product is exact all the same (two terms are +-1 times a coordinate, the third is zero).
+struct Gradient {
+  float x, y, z;
+};
+constexpr Gradient kGradients[16] = {
+    {1, 1, 0},  {-1, 1, 0},  {1, -1, 0},  {-1, -1, 0},  // u = x, v = y
+    {1, 0, 1},  {-1, 0, 1},  {1, 0, -1},  {-1, 0, -1},  // u = x, v = z
+    {0, 1, 1},  {0, -1, 1},  {0, 1, -1},  {0, -1, -1},  // u = y, v = z
+    {1, 1, 0},  {0, -1, 1},  {-1, 1, 0},  {0, -1, -1},  // 12, 14: u = y, v = x; 13, 15: u = y, v = z
+};
+
+inline float fade(float t) { return t * t * t * (t * (t * 6.0f - 15.0f) + 10.0f); }
+
+// Lattice cell of x and the fraction inside it. Casting like the x86 kernels do: values beyond
+// the int range give INT_MIN (their fraction is 0 then, as every float that large is whole).
+inline float cell_and_fraction(float x, std::int32_t& cell) {
+  const bool in_range = std::fabs(x) < 2147483648.0f;
+  const std::int32_t truncated = in_range ? static_cast<std::int32_t>(x) : std::numeric_limits<std::int32_t>::min();
+  cell = truncated - (in_range && x < static_cast<float>(truncated) ? 1 : 0);
+  return in_range ? x - static_cast<float>(cell) : 0.0f;
+}
+
+// Blender 4.x repeats the noise every 100000 along each axis (fmod, exact in float); 3.4 does not.
+inline float wrap(float x) {
+  if (std::fabs(x) < 100000.0f) return x;
+  return std::fmod(x, 100000.0f) + (std::fabs(x) >= 1000000.0f ? 0.5f : 0.0f);
+}
+
+// Signed Perlin noise in about [-1, 1] (perlin_3d scaled by noise_scale3).
+float signed_noise(float x, float y, float z, bool wrap_coordinates) {
+  if (wrap_coordinates) {
+    x = wrap(x);
+    y = wrap(y);
+    z = wrap(z);
+  }
+  std::int32_t X, Y, Z;
+  const float fx = cell_and_fraction(x, X);
+  const float fy = cell_and_fraction(y, Y);
+  const float fz = cell_and_fraction(z, Z);
+  // The eight corners: bit 0 = +x, bit 1 = +y, bit 2 = +z. The hashes are a separate loop over
+  // plain arrays so that the compiler can run them side by side in vector registers.
+  const std::uint32_t ux = static_cast<std::uint32_t>(X), uy = static_cast<std::uint32_t>(Y),
+                      uz = static_cast<std::uint32_t>(Z);
+  std::uint32_t h[8];
+  for (std::uint32_t c = 0; c < 8; ++c) h[c] = hash_lattice(ux + (c & 1u), uy + ((c >> 1) & 1u), uz + (c >> 2));
+  const float gx[2] = {fx, fx - 1.0f}, gy[2] = {fy, fy - 1.0f}, gz[2] = {fz, fz - 1.0f};
+  float g[8];
+#pragma GCC unroll 8
+  for (std::uint32_t c = 0; c < 8; ++c) {
+    const Gradient& d = kGradients[h[c] & 15u];
+    g[c] = d.x * gx[c & 1u] + d.y * gy[(c >> 1) & 1u] + d.z * gz[c >> 2];
+  }
+  const float u = fade(fx), v = fade(fy), w = fade(fz);
+  const float u1 = 1.0f - u, v1 = 1.0f - v, w1 = 1.0f - w;
+  const float r = w1 * (v1 * (g[0] * u1 + g[1] * u) + v * (g[2] * u1 + g[3] * u)) +
+                  w * (v1 * (g[4] * u1 + g[5] * u) + v * (g[6] * u1 + g[7] * u));
+  return std::isfinite(r) ? 0.9820f * r : 0.0f;
+}
+
+}  // namespace
+
+double noise_texture_fac(const Vec3& position, const NoiseTextureSettings& settings) {
+  const float scale = static_cast<float>(settings.scale);
+  // Clamped like the node (fmin/fmax also turn a NaN into the lower bound).
+  const float detail = std::fmin(std::fmax(static_cast<float>(settings.detail), 0.0f), 15.0f);
+  const float roughness = std::fmin(std::fmax(static_cast<float>(settings.roughness), 0.0f), 1.0f);
+  // The node scales the incoming vector in float before anything else.
+  const float px = static_cast<float>(position.x) * scale;
+  const float py = static_cast<float>(position.y) * scale;
+  const float pz = static_cast<float>(position.z) * scale;
+
+  float frequency = 1.0f, amplitude = 1.0f, max_amplitude = 0.0f, sum = 0.0f;
+  const int octaves = static_cast<int>(detail);
+  for (int i = 0; i <= octaves; ++i) {
+    sum += amplitude * signed_noise(frequency * px, frequency * py, frequency * pz, settings.wrap_coordinates);
+    max_amplitude += amplitude;
+    amplitude *= roughness;
+    frequency *= 2.0f;
+  }
+  const float fac = 0.5f * sum / max_amplitude + 0.5f;
+  const float remainder = detail - std::floor(detail);
+  if (remainder == 0.0f) return fac;
+  // Fractional detail: blend towards the normalized sum with one more octave.
+  const float sum2 = sum + amplitude * signed_noise(frequency * px, frequency * py, frequency * pz, settings.wrap_coordinates);
+  const float fac2 = 0.5f * sum2 / (max_amplitude + amplitude) + 0.5f;
+  return fac + remainder * (fac2 - fac);
+}
+
+}  // namespace corrode

@@ -1,0 +1,31 @@
+// Blender's Noise Texture node (3D, distortion 0, lacunarity 2, normalized fBm), reproduced so
+// that the native baker draws the same noisy rust boundaries as the Corrode Rust material, which
+// uses that node (seed 000 sect. 6: "Perlin's noise function and fractal subdivisions with
+// different thresholds ... the rust boundary appears to be irregular").
+//
+// Follows Blender Cycles kernel/svm/noise.h, fractal_noise.h and noise_texture.h (Apache-2.0);
+// the float arithmetic that decides the lattice cell is reproduced exactly, so the value matches
+// Cycles to float rounding (measured against EMIT bakes: <= 5e-7 in Blender 3.4 and 4.3).
+#pragma once
+
+#include "core/math/vec3.h"
+
+namespace corrode {
+
+struct NoiseTextureSettings {
+  double scale = 5.0;      // the node's Scale
+  double detail = 2.0;     // the node's Detail (octaves - 1, fractional allowed), clamped to [0, 15]
+  double roughness = 0.5;  // the node's Roughness, clamped to [0, 1]
+  // Blender 4.x takes each octave's coordinates modulo 100000 (and shifts them by 0.5 from
+  // 1000000 on) before the noise; Blender 3.4 does not. The two agree wherever
+  // |position * scale| * 2^octave < 100000 for every octave, i.e. for all ordinary objects at
+  // moderate detail; beyond that true follows 4.x (4.3 measured), false follows 3.4.
+  bool wrap_coordinates = true;
+};
+
+// The node's Fac output at `position` (the vector fed to it, e.g. Object coordinates), in [0, 1]
+// with mean 0.5. Allocation-free and thread-safe; position is rounded to float first, as the
+// node receives it.
+double noise_texture_fac(const Vec3& position, const NoiseTextureSettings& settings);
+
+}  // namespace corrode

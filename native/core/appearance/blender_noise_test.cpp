@@ -1,0 +1,136 @@
+#include "core/appearance/blender_noise.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+namespace corrode {
+namespace {
+
+NoiseTextureSettings settings(double scale, double detail, double roughness, bool wrap = true) {
+  NoiseTextureSettings s;
+  s.scale = scale;
+  s.detail = detail;
+  s.roughness = roughness;
+  s.wrap_coordinates = wrap;
+  return s;
+}
+
+struct Reference {
+  Vec3 position;
+  double scale, detail, roughness;
+  double fac;
+};
+
+// Read from Blender 3.4 EMIT bakes (Cycles, 1 sample) of a plane whose material feeds the Noise
+// Texture's Fac (Object coordinates) into an Emission shader; the positions are the texel centres'
+// Object coordinates from a second bake of the same plane, so they are the exact float inputs.
+constexpr Reference kBlender34[] = {
+    {{-0.753093719, 0.528187454, 0.370000005}, 7.3, 3.5, 0.6, 0.4433116},
+    {{-1.12809372, 1.46568751, 0.370000005}, 7.3, 3.5, 0.6, 0.5118023},
+    {{1.92973435, -0.570218801, 1.10000002}, 2.9, 0.0, 0.5, 0.5883205},
+    {{701.390625, -349.359314, 123.25}, 7.3, 3.5, 0.6, 0.3620244},
+    // From here on some octave's |position * scale * 2^octave| >= 100000: 4.x differs, below.
+    {{1000.39069, -1498.95312, 400}, 7.3, 3.5, 0.6, 0.5252364},
+    {{60001.5781, -69999.7656, 50000}, 30.0, 0.0, 0.6, 0.6334524},
+};
+
+// The last two points above, read the same way from Blender 4.3 bakes.
+constexpr Reference kBlender43Wrapped[] = {
+    {{1000.39069, -1498.95312, 400}, 7.3, 3.5, 0.6, 0.5199070},
+    {{60001.5781, -69999.7656, 50000}, 30.0, 0.0, 0.6, 0.5418441},
+};
+
+TEST(BlenderNoise, MatchesBlender34Bake) {
+  for (const Reference& r : kBlender34) {
+    EXPECT_NEAR(noise_texture_fac(r.position, settings(r.scale, r.detail, r.roughness, false)), r.fac, 2e-6)
+        << r.position.x << " " << r.position.y << " " << r.position.z;
+  }
+  // Where no octave reaches 100000 the 4.x behaviour gives the same.
+  for (int i = 0; i < 4; ++i) {
+    const Reference& r = kBlender34[i];
+    EXPECT_NEAR(noise_texture_fac(r.position, settings(r.scale, r.detail, r.roughness, true)), r.fac, 2e-6);
+  }
+}
+
+TEST(BlenderNoise, MatchesBlender43BakeWhereTheVersionsDiffer) {
+  for (const Reference& r : kBlender43Wrapped) {
+    EXPECT_NEAR(noise_texture_fac(r.position, settings(r.scale, r.detail, r.roughness, true)), r.fac, 2e-6);
+    EXPECT_GT(std::fabs(noise_texture_fac(r.position, settings(r.scale, r.detail, r.roughness, false)) - r.fac),
+              1e-3);
+  }
+}
+
+TEST(BlenderNoise, VersionsAgreeBelowTheWrap) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> coordinate(-600.0, 600.0);
+  const NoiseTextureSettings wrapped = settings(10.0, 3.5, 0.7, true), plain = settings(10.0, 3.5, 0.7, false);
+  // 600 * 10 * 2^4 = 96000 < 100000.
+  for (int i = 0; i < 20000; ++i) {
+    const Vec3 p{coordinate(rng), coordinate(rng), coordinate(rng)};
+    ASSERT_EQ(noise_texture_fac(p, wrapped), noise_texture_fac(p, plain));
+  }
+}
+
+TEST(BlenderNoise, RangeAndMean) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> coordinate(-40.0, 40.0);
+  for (double detail : {0.0, 2.5, 15.0}) {
+    for (double roughness : {0.0, 0.5, 1.0}) {
+      const NoiseTextureSettings s = settings(4.0, detail, roughness);
+      double sum = 0, lo = 1, hi = 0;
+      constexpr int kCount = 40000;
+      for (int i = 0; i < kCount; ++i) {
+        const double v = noise_texture_fac({coordinate(rng), coordinate(rng), coordinate(rng)}, s);
+        ASSERT_TRUE(v >= 0.0 && v <= 1.0) << v;
+        sum += v;
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
+      }
+      EXPECT_NEAR(sum / kCount, 0.5, 0.01) << "detail " << detail << " roughness " << roughness;
+      EXPECT_LT(lo, 0.4);  // not flat
+      EXPECT_GT(hi, 0.6);
+    }
+  }
+}
+
+TEST(BlenderNoise, ZeroOnTheLattice) {
+  // Perlin noise vanishes at integer points, negative ones included (Fac 0.5).
+  for (const Vec3& p : {Vec3{0, 0, 0}, Vec3{3, -2, 7}, Vec3{-5, -1, -9}, Vec3{12, 40, -33}})
+    EXPECT_DOUBLE_EQ(noise_texture_fac(p, settings(1.0, 0.0, 0.5)), 0.5);
+}
+
+TEST(BlenderNoise, Continuous) {
+  // Along a line crossing many lattice cells (negative and positive), in steps of 2e-5 units.
+  const NoiseTextureSettings s = settings(5.0, 3.0, 0.6);
+  const Vec3 start{-2.1, -0.73, 0.4}, direction = Vec3{1.0, 0.61, -0.37} * 2e-5;
+  double previous = noise_texture_fac(start, s), largest = 0;
+  for (int i = 1; i <= 200000; ++i) {
+    const double v = noise_texture_fac(start + direction * i, s);
+    largest = std::max(largest, std::fabs(v - previous));
+    previous = v;
+  }
+  EXPECT_LT(largest, 2e-3);
+  // Fractional detail blends continuously into the next octave.
+  const Vec3 p{0.31, -0.77, 1.9};
+  EXPECT_NEAR(noise_texture_fac(p, settings(5.0, 2.9999, 0.6)), noise_texture_fac(p, settings(5.0, 3.0, 0.6)), 1e-4);
+  EXPECT_NEAR(noise_texture_fac(p, settings(5.0, 3.0001, 0.6)), noise_texture_fac(p, settings(5.0, 3.0, 0.6)), 1e-4);
+}
+
+TEST(BlenderNoise, DeterministicAndClamped) {
+  const Vec3 p{0.123, 4.56, -7.89};
+  EXPECT_EQ(noise_texture_fac(p, settings(6.0, 4.2, 0.55)), noise_texture_fac(p, settings(6.0, 4.2, 0.55)));
+  // Detail is clamped to [0, 15], roughness to [0, 1], as the node does.
+  EXPECT_EQ(noise_texture_fac(p, settings(6.0, 40.0, 0.5)), noise_texture_fac(p, settings(6.0, 15.0, 0.5)));
+  EXPECT_EQ(noise_texture_fac(p, settings(6.0, -1.0, 0.5)), noise_texture_fac(p, settings(6.0, 0.0, 0.5)));
+  EXPECT_EQ(noise_texture_fac(p, settings(6.0, 3.0, 2.0)), noise_texture_fac(p, settings(6.0, 3.0, 1.0)));
+  // Roughness 0 leaves only the first octave, whatever the detail.
+  EXPECT_EQ(noise_texture_fac(p, settings(6.0, 7.5, 0.0)), noise_texture_fac(p, settings(6.0, 0.0, 0.0)));
+  // Scale and position enter only as their product.
+  EXPECT_NEAR(noise_texture_fac(p * 2.0, settings(3.0, 3.0, 0.5)), noise_texture_fac(p, settings(6.0, 3.0, 0.5)), 1e-6);
+}
+
+}  // namespace
+}  // namespace corrode

@@ -1,0 +1,17 @@
+// Refusing a bake that cannot fit before any image is allocated: the resolution limit and the
+// bytes the bake's planes will take against the memory the machine has available.
+#pragma once
+
+#include <cstddef>
+
+namespace corrode {
+
+// Bytes free for new allocations (MemAvailable of /proc/meminfo, else the free physical pages);
+// 0 when unknown.
+std::size_t available_memory_bytes();
+
+// Throws InvalidInput when width or height is outside [1, 16384] or when `planes` float planes
+// (plus the rasterizer's 16 bytes per texel) would need more than the available memory.
+void check_bake_budget(int width, int height, std::size_t planes);
+
+}  // namespace corrode

@@ -1,0 +1,51 @@
+#include "core/bake/height_to_normal.h"
+
+#include <cmath>
+
+#include "core/util/parallel.h"
+
+namespace corrode {
+
+Vec3 tangent_space_normal(double h_u, double h_v, const TexelFrame& f) {
+  const double a = dot(f.dpdu, f.dpdu), b = dot(f.dpdu, f.dpdv), c = dot(f.dpdv, f.dpdv);
+  const double det = a * c - b * b;
+  if (!(det > 0) || !std::isfinite(det)) return {0, 0, 1};
+  const double alpha = (c * h_u - b * h_v) / det, beta = (a * h_v - b * h_u) / det;
+  const Vec3 g = f.dpdu * alpha + f.dpdv * beta;
+  return normalized(Vec3{-dot(g, f.tangent), -dot(g, f.bitangent), 1.0});
+}
+
+void height_to_normal(std::span<const float> height, const TexelCoverage& coverage, const TexelGeometry& geometry,
+                      std::array<FloatPlane, 3>& rgb, Progress::Span progress) {
+  const int w = coverage.width, h = coverage.height;
+  const std::size_t texels = coverage.triangle.size();
+  for (FloatPlane& plane : rgb) plane.resize(texels);
+  const auto covered = [&](int x, int y) {
+    return x >= 0 && y >= 0 && x < w && y < h && coverage.triangle[static_cast<std::size_t>(y) * w + x] >= 0;
+  };
+  // Slope per texel step along one axis from the neighbours that lie on an island.
+  const auto slope = [&](std::size_t i, bool before, bool after, std::size_t step) -> double {
+    if (before && after) return 0.5 * (static_cast<double>(height[i + step]) - height[i - step]);
+    if (after) return static_cast<double>(height[i + step]) - height[i];
+    if (before) return static_cast<double>(height[i]) - height[i - step];
+    return 0.0;
+  };
+  parallel_for_reporting(static_cast<std::size_t>(h), progress, [&](std::size_t row) {
+    const int y = static_cast<int>(row);
+    for (int x = 0; x < w; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y) * w + x;
+      const std::int32_t t = coverage.triangle[i];
+      rgb[0][i] = 0.5f, rgb[1][i] = 0.5f, rgb[2][i] = 1.0f;  // flat: (0, 0, 1) exactly
+      if (t < 0) continue;
+      const double h_u = slope(i, covered(x - 1, y), covered(x + 1, y), 1) * w;
+      const double h_v = slope(i, covered(x, y - 1), covered(x, y + 1), static_cast<std::size_t>(w)) * h;
+      if (h_u == 0 && h_v == 0) continue;
+      const Vec3 n = tangent_space_normal(h_u, h_v, geometry.frame(t, &coverage.barycentric[3 * i]));
+      rgb[0][i] = static_cast<float>(n.x * 0.5 + 0.5);
+      rgb[1][i] = static_cast<float>(n.y * 0.5 + 0.5);
+      rgb[2][i] = static_cast<float>(n.z * 0.5 + 0.5);
+    }
+  });
+}
+
+}  // namespace corrode

@@ -1,0 +1,34 @@
+// 16-bit PNG files of baked maps (grey, grey + alpha, RGB or RGBA). Blender's first pixel row
+// is the last PNG row, so rows are flipped on the way out and the map loads upright. The only
+// file that includes libpng.
+//
+// Each channel is a plane (row 0 at the bottom, TexelImage) mapped to clamp(value·scale +
+// offset, 0, 1), or the constant `offset` when it has no plane; sRGB channels get the sRGB
+// transfer curve (IEC 61966-2-1) and the file an sRGB chunk. zlib runs at a low level with the
+// Sub filter: maps compress nearly as well and several times faster than at libpng's default.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace corrode {
+
+struct PngChannel {
+  const float* values = nullptr;  // width * height, or null for a constant channel
+  float scale = 1, offset = 0;
+  bool srgb = false;
+};
+
+struct PngOptions {
+  int compression_level = 2;  // zlib, 0..9
+};
+
+// Throws InvalidInput for 0 or more than 4 channels or a bad size, std::runtime_error when the
+// file cannot be written (the message names the path).
+void write_png16(const std::string& path, int width, int height, const std::vector<PngChannel>& channels,
+                 const PngOptions& options = {});
+
+// The sRGB encoding of a linear value in [0, 1].
+double srgb_from_linear(double linear);
+
+}  // namespace corrode

@@ -1,0 +1,96 @@
+#include "core/bake/png_writer.h"
+
+#include <gtest/gtest.h>
+#include <png.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+
+#include "core/util/errors.h"
+
+namespace corrode {
+namespace {
+
+struct ReadBack {
+  png_uint_32 width = 0, height = 0;
+  int bit_depth = 0, color_type = 0, channels = 0;
+  bool srgb = false;
+  std::vector<std::vector<std::uint16_t>> rows;  // file order: top row first
+};
+
+// libpng's own reader, raw samples (no gamma or colour transform).
+ReadBack read_png(const std::string& path) {
+  ReadBack out;
+  std::FILE* file = std::fopen(path.c_str(), "rb");
+  if (!file) throw std::runtime_error("cannot open " + path);
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png_create_info_struct(png);
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    std::fclose(file);
+    throw std::runtime_error("bad png " + path);
+  }
+  png_init_io(png, file);
+  png_read_png(png, info, PNG_TRANSFORM_IDENTITY, nullptr);
+  out.width = png_get_image_width(png, info);
+  out.height = png_get_image_height(png, info);
+  out.bit_depth = png_get_bit_depth(png, info);
+  out.color_type = png_get_color_type(png, info);
+  out.channels = png_get_channels(png, info);
+  int intent = 0;
+  out.srgb = png_get_sRGB(png, info, &intent) != 0;
+  png_bytepp rows = png_get_rows(png, info);
+  for (png_uint_32 y = 0; y < out.height; ++y) {
+    std::vector<std::uint16_t> row;
+    for (png_uint_32 i = 0; i < out.width * static_cast<png_uint_32>(out.channels); ++i)
+      row.push_back(static_cast<std::uint16_t>((rows[y][2 * i] << 8) | rows[y][2 * i + 1]));
+    out.rows.push_back(row);
+  }
+  png_destroy_read_struct(&png, &info, nullptr);
+  std::fclose(file);
+  return out;
+}
+
+std::string temp(const char* name) { return (std::filesystem::temp_directory_path() / name).string(); }
+
+TEST(PngWriter, SixteenBitGreyRowsFlippedSoTheBottomRowIsLast) {
+  const std::vector<float> plane{0, 0.5f, 1, /* row 1 */ 0.25f, 2, -1};
+  const std::string path = temp("corrode_png_grey.png");
+  write_png16(path, 3, 2, {{plane.data()}});
+  const ReadBack png = read_png(path);
+  EXPECT_EQ(png.width, 3u);
+  EXPECT_EQ(png.bit_depth, 16);
+  EXPECT_EQ(png.color_type, PNG_COLOR_TYPE_GRAY);
+  EXPECT_FALSE(png.srgb);
+  EXPECT_EQ(png.rows[0], (std::vector<std::uint16_t>{16384, 65535, 0}));  // Blender's row 1, clamped
+  EXPECT_EQ(png.rows[1], (std::vector<std::uint16_t>{0, 32768, 65535}));
+  std::remove(path.c_str());
+}
+
+TEST(PngWriter, RgbaWithTheSrgbCurveScaleOffsetAndConstants) {
+  const std::vector<float> colour{0.2140411f}, other{0.25f};
+  const std::string path = temp("corrode_png_rgba.png");
+  write_png16(path, 1, 1, {{colour.data(), 1, 0, true}, {nullptr, 1, 1, false}, {other.data(), -1, 1, false},
+                           {other.data(), 2, 0, false}});
+  const ReadBack png = read_png(path);
+  EXPECT_EQ(png.color_type, PNG_COLOR_TYPE_RGB_ALPHA);
+  EXPECT_TRUE(png.srgb);
+  EXPECT_NEAR(png.rows[0][0], 0.5 * 65535, 2);  // linear 0.214 is sRGB 0.5
+  EXPECT_EQ(png.rows[0][1], 65535);
+  EXPECT_EQ(png.rows[0][2], 49151);  // 1 - 0.25
+  EXPECT_EQ(png.rows[0][3], 32768);  // 2 * 0.25
+  EXPECT_NEAR(srgb_from_linear(0.0031308), 0.04045, 1e-5);
+  std::remove(path.c_str());
+}
+
+TEST(PngWriter, RefusesBadImagesAndUnwritablePaths) {
+  const std::vector<float> plane{0};
+  EXPECT_THROW(write_png16(temp("x.png"), 1, 1, {}), InvalidInput);
+  EXPECT_THROW(write_png16(temp("x.png"), 0, 1, {{plane.data()}}), InvalidInput);
+  EXPECT_THROW(write_png16(temp("x.png"), 1, 1, std::vector<PngChannel>(5, {plane.data()})), InvalidInput);
+  EXPECT_THROW(write_png16("/nonexistent-dir/x.png", 1, 1, {{plane.data()}}), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace corrode
