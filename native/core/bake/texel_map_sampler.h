@@ -25,6 +25,7 @@ class TexelMapSampler {
  public:
   // `coverage` may be null; when given it must have the layer's size. Keeps references.
   // Throws InvalidInput for an empty map or a size mismatch.
+  // Keeps references to `layer` and `coverage`: both must outlive the sampler.
   TexelMapSampler(const TexelLayer& layer, const TexelLayer* coverage, int bake_width, int bake_height);
 
   // The layer at bake texel (x, y).

@@ -19,7 +19,8 @@ TEST(TexelMapSampler, SameSizeReadsTheTexelItself) {
 
 TEST(TexelMapSampler, UpsamplingIsBilinearForLayersAndNearestForAgeAndHole) {
   const std::vector<float> v{0, 1};  // 2 x 1
-  const TexelMapSampler loss(TexelLayer{"loss", 2, 1, v}, nullptr, 4, 1);
+  const TexelLayer loss_layer{"loss", 2, 1, v};  // the sampler refers to the layer: it must outlive it
+  const TexelMapSampler loss(loss_layer, nullptr, 4, 1);
   // Bake texel centres at map x = 0.5, 1.0, 1.5, 2.0 -> offsets -0 .. clamped.
   EXPECT_FLOAT_EQ(loss.at(0, 0), 0.f);
   EXPECT_FLOAT_EQ(loss.at(1, 0), 0.25f);
