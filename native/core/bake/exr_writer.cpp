@@ -6,6 +6,7 @@
 #include <ImfOutputFile.h>
 #include <ImfThreading.h>
 #include <Imath/half.h>
+#include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
 #include <algorithm>
@@ -48,19 +49,18 @@ void write_exr(const std::string& path, int width, int height, const std::vector
     header.zipCompressionLevel() = options.zip_level;
     for (const ExrChannel& c : channels) header.channels().insert(c.name, Imf::Channel(c.half ? Imf::HALF : Imf::FLOAT));
     Imf::OutputFile file(path.c_str(), header, threads);
-    // Blocks of scanlines (a multiple of ZIP's 16), each copied bottom-up into a small buffer
-    // (and turned into half floats there: OpenEXR writes a channel from its own pixel type only).
+    // Blocks of scanlines (a multiple of ZIP's 16), each copied bottom-up into a small buffer in
+    // parallel (and turned into half floats there: OpenEXR writes a channel from its own pixel type only).
     const int block = 256;
     std::vector<std::vector<char>> buffers(channels.size());
     for (std::size_t c = 0; c < channels.size(); ++c)
       buffers[c].resize((channels[c].half ? sizeof(Imath::half) : sizeof(float)) * w * static_cast<std::size_t>(block));
     for (int first = 0; first < height; first += block) {
       const int lines = std::min(block, height - first);
-      Imf::FrameBuffer frame;
-      for (std::size_t c = 0; c < channels.size(); ++c) {
-        const std::size_t size = channels[c].half ? sizeof(Imath::half) : sizeof(float);
-        for (int k = 0; k < lines; ++k) {
+      tbb::parallel_for(0, lines, [&](int k) {
+        for (std::size_t c = 0; c < channels.size(); ++c) {
           const float* source = channels[c].values + static_cast<std::size_t>(height - 1 - (first + k)) * w;
+          const std::size_t size = channels[c].half ? sizeof(Imath::half) : sizeof(float);
           char* target = buffers[c].data() + static_cast<std::size_t>(k) * w * size;
           if (channels[c].half) {
             auto* out = reinterpret_cast<Imath::half*>(target);
@@ -69,6 +69,10 @@ void write_exr(const std::string& path, int width, int height, const std::vector
             std::copy_n(source, w, reinterpret_cast<float*>(target));
           }
         }
+      });
+      Imf::FrameBuffer frame;
+      for (std::size_t c = 0; c < channels.size(); ++c) {
+        const std::size_t size = channels[c].half ? sizeof(Imath::half) : sizeof(float);
         // OpenEXR addresses scanline y at base + y * yStride: shift the base by the block's first line.
         const std::size_t stride = size * w;
         char* base = buffers[c].data() - static_cast<std::ptrdiff_t>(first) * static_cast<std::ptrdiff_t>(stride);

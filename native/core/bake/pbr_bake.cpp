@@ -174,39 +174,42 @@ LayerPlanes bake_layer_planes(const SurfaceMesh& mesh, const TexelCoverage& cove
   return out;
 }
 
-}  // namespace
+// What the two halves of a bake share.
+struct BakeContext {
+  const SurfaceMesh& mesh;
+  std::span<const float> uvs;
+  const PbrBakeRequest& r;
+  const TexelCoverage& coverage;
+  const PaddingPlan& plan;
+  const std::filesystem::path& folder;
+  PendingFiles& pending;
+  PbrBakeResult& result;
+  StageClock& clock;
+  Progress& progress;
+  const ExrOptions &exr_options, &noisy_exr_options;
+  const PngOptions& png_options;
 
-PbrBakeResult bake_pbr(const SurfaceMesh& mesh, std::span<const float> uvs, const PbrBakeRequest& r, Progress& progress) {
-  check_request(mesh, r);
-  const std::size_t layer_planes = r.vertex_layers.size() + r.texel_layers.size();
-  check_bake_budget(r.width, r.height, std::max<std::size_t>(layer_planes, 13) + 2);
-  PbrBakeResult result;
-  result.detail = resolve_boundary_detail(r.detail, mesh.bounding_diagonal());
-  const std::filesystem::path folder(r.directory);
-  const auto path_of = [&](const std::string& stem, const char* extension) {
+  std::string path_of(const std::string& stem, const char* extension) const {
     return (folder / (r.name + "_" + stem + extension)).string();
-  };
-  PendingFiles pending;
-  StageClock clock(result.stages);
-  const ExrOptions exr_options{0, r.exr_zip_level};
-  // 32-bit planes of interpolated values (the layers, the height): RLE, see ExrCompression.
-  const ExrOptions noisy_exr_options{0, r.exr_zip_level, ExrCompression::rle};
-  const PngOptions png_options{r.png_level};
-
-  const TexelCoverage coverage = rasterize_uvs(mesh, uvs, r.width, r.height, Progress::Span(progress, 0.0, 0.12, "rasterize"));
-  const PaddingPlan plan = plan_padding(coverage, r.margin);
-  clock.lap("rasterize");
-
-  if (r.exr && r.layers_exr) {
-    const LayerPlanes layers = bake_layer_planes(mesh, coverage, r, plan);
-    std::vector<ExrChannel> channels;
-    for (std::size_t k = 0; k < layers.planes.size(); ++k) channels.push_back({layers.names[k], layers.planes[k].data()});
-    const std::string path = path_of("rust", ".exr");
-    write_exr(pending.add(path), r.width, r.height, channels, noisy_exr_options);
-    result.files.push_back({"layers", "exr", path, layers.names});
-    progress.report(0.2, "layers");
-    clock.lap("layers");
   }
+};
+
+// The PBR set (detail, BRDF, normal, padding, EXR and PNG files, presets); every plane it makes
+// is freed on return.
+void write_pbr_set(BakeContext& context) {
+  const SurfaceMesh& mesh = context.mesh;
+  const std::span<const float> uvs = context.uvs;
+  const PbrBakeRequest& r = context.r;
+  const TexelCoverage& coverage = context.coverage;
+  const PaddingPlan& plan = context.plan;
+  PendingFiles& pending = context.pending;
+  PbrBakeResult& result = context.result;
+  StageClock& clock = context.clock;
+  Progress& progress = context.progress;
+  const ExrOptions& exr_options = context.exr_options;
+  const ExrOptions& noisy_exr_options = context.noisy_exr_options;
+  const PngOptions& png_options = context.png_options;
+  const auto path_of = [&](const std::string& stem, const char* extension) { return context.path_of(stem, extension); };
 
   const CornerFrames frames = corner_frames(mesh, uvs, r.corner_normals, r.corner_tangents);
   const TexelGeometry geometry(mesh, uvs, frames);
@@ -216,20 +219,14 @@ PbrBakeResult bake_pbr(const SurfaceMesh& mesh, std::span<const float> uvs, cons
   for (const TexelLayer& t : r.texel_layers)
     if (&t != layers.texel_coverage) layers.texel.push_back(t);
   PbrTexels maps = evaluate_pbr_texels(mesh, coverage, geometry, layers, result.detail, r.appearance,
-                                       Progress::Span(progress, 0.2, 0.55, "boundary detail"));
+                                       Progress::Span(progress, 0.12, 0.5, "boundary detail"));
   result.covered_texels = maps.covered_texels;
   result.rust_texels = maps.rust_texels;
   clock.lap("detail+brdf");
 
   std::array<FloatPlane, 3> normal;
-  height_to_normal(maps.height, coverage, geometry, normal, Progress::Span(progress, 0.55, 0.65, "normal"));
-  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  for (std::size_t i = 0; i < coverage.triangle.size(); ++i)
-    if (coverage.triangle[i] >= 0) {
-      lo = std::min(lo, static_cast<double>(maps.height[i]));
-      hi = std::max(hi, static_cast<double>(maps.height[i]));
-    }
-  if (!(lo <= hi)) lo = hi = 0;
+  height_to_normal(maps.height, coverage, geometry, normal, Progress::Span(progress, 0.5, 0.6, "normal"));
+  const double lo = maps.height_min, hi = maps.height_max;
   result.height_min = lo;
   result.height_max = hi;
   clock.lap("normal");
@@ -239,7 +236,7 @@ PbrBakeResult bake_pbr(const SurfaceMesh& mesh, std::span<const float> uvs, cons
                                              &maps.rust, &normal[0], &normal[1], &normal[2]};
   if (maps.has_age) planes.push_back(&maps.age);
   tbb::parallel_for(std::size_t{0}, planes.size(), [&](std::size_t p) { apply_padding(plan, *planes[p]); });
-  progress.report(0.68, "padding");
+  progress.report(0.62, "padding");
   clock.lap("padding");
 
   const int w = r.width, h = r.height;
@@ -265,7 +262,7 @@ PbrBakeResult bake_pbr(const SurfaceMesh& mesh, std::span<const float> uvs, cons
       std::vector<std::string> names;
       for (const ExrChannel& c : exr_maps[k].channels) names.push_back(c.name);
       result.files.push_back({exr_maps[k].kind, "exr", path, names});
-      progress.report(0.68 + 0.14 * static_cast<double>(k + 1) / static_cast<double>(exr_maps.size()), "write exr");
+      progress.report(0.62 + 0.14 * static_cast<double>(k + 1) / static_cast<double>(exr_maps.size()), "write exr");
     }
     clock.lap("write exr");
   }
@@ -294,22 +291,58 @@ PbrBakeResult bake_pbr(const SurfaceMesh& mesh, std::span<const float> uvs, cons
     png_maps.push_back({std::string(packing_preset_name(preset)), std::string(packing_file_stem(preset)),
                         packed_channels(preset, sources), packing_channel_meanings(preset)});
   }
-  // PNG files side by side, as many at a time as there are threads (libpng itself is serial).
-  const std::size_t at_once = static_cast<std::size_t>(std::max(1, tbb::this_task_arena::max_concurrency()));
-  std::vector<std::string> temporary(png_maps.size());
+  // One file after another, each deflated in parallel bands (png_writer.cpp).
   for (std::size_t k = 0; k < png_maps.size(); ++k) {
     const std::string path = path_of(png_maps[k].stem, ".png");
-    temporary[k] = pending.add(path);
+    write_png16(pending.add(path), w, h, png_maps[k].channels, png_options);
     result.files.push_back({png_maps[k].kind, "png", path, png_maps[k].meanings});
-  }
-  for (std::size_t first = 0; first < png_maps.size(); first += at_once) {
-    const std::size_t last = std::min(png_maps.size(), first + at_once);
-    tbb::parallel_for(first, last, [&](std::size_t k) { write_png16(temporary[k], w, h, png_maps[k].channels, png_options); });
-    progress.report(0.82 + 0.16 * static_cast<double>(last) / static_cast<double>(png_maps.size()), "write png");
+    progress.report(0.76 + 0.14 * static_cast<double>(k + 1) / static_cast<double>(png_maps.size()), "write png");
   }
   if (!png_maps.empty()) clock.lap("write png");
 
-  const std::string report_path = path_of("bake", ".json");
+}
+
+// The "layers" EXR: every layer as given, padded.
+void write_layers(BakeContext& context) {
+  const LayerPlanes layers = bake_layer_planes(context.mesh, context.coverage, context.r, context.plan);
+  std::vector<ExrChannel> channels;
+  for (std::size_t k = 0; k < layers.planes.size(); ++k) channels.push_back({layers.names[k], layers.planes[k].data()});
+  const std::string path = context.path_of("rust", ".exr");
+  write_exr(context.pending.add(path), context.r.width, context.r.height, channels, context.noisy_exr_options);
+  context.result.files.insert(context.result.files.begin(), {"layers", "exr", path, layers.names});
+  context.progress.report(0.98, "layers");
+  context.clock.lap("layers");
+}
+
+}  // namespace
+
+PbrBakeResult bake_pbr(const SurfaceMesh& mesh, std::span<const float> uvs, const PbrBakeRequest& r, Progress& progress) {
+  check_request(mesh, r);
+  // Planes freed by one stage serve the next (core/util/large_buffer.h).
+  const large_buffer::ReuseScope reuse;
+  const std::size_t layer_planes = r.vertex_layers.size() + r.texel_layers.size();
+  check_bake_budget(r.width, r.height, std::max<std::size_t>(layer_planes, 13) + 2);
+  PbrBakeResult result;
+  result.detail = resolve_boundary_detail(r.detail, mesh.bounding_diagonal());
+  const std::filesystem::path folder(r.directory);
+  PendingFiles pending;
+  StageClock clock(result.stages);
+  const ExrOptions exr_options{0, r.exr_zip_level};
+  // 32-bit planes of interpolated values (the layers, the height): RLE, see ExrCompression.
+  const ExrOptions noisy_exr_options{0, r.exr_zip_level, ExrCompression::rle};
+  const PngOptions png_options{r.png_level};
+
+  const TexelCoverage coverage = rasterize_uvs(mesh, uvs, r.width, r.height, Progress::Span(progress, 0.0, 0.12, "rasterize"));
+  const PaddingPlan plan = plan_padding(coverage, r.margin);
+  clock.lap("rasterize");
+
+  BakeContext context{mesh, uvs, r, coverage, plan, folder, pending, result, clock, progress,
+                      exr_options, noisy_exr_options, png_options};
+  write_pbr_set(context);
+  // The layers EXR last, on the pages the PBR planes gave back (`reuse`); listed first.
+  if (r.exr && r.layers_exr) write_layers(context);
+
+  const std::string report_path = context.path_of("bake", ".json");
   result.files.push_back({"report", "json", report_path, {}});
   {
     std::ofstream report(pending.add(report_path));

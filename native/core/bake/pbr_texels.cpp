@@ -1,6 +1,7 @@
 #include "core/bake/pbr_texels.h"
 
 #include <algorithm>
+#include <limits>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -68,6 +69,13 @@ PbrTexels evaluate_pbr_texels(const SurfaceMesh& mesh, const TexelCoverage& cove
                             &out.height, &out.opacity, &out.age, &out.rust})
     plane->resize(texels);  // every texel is written below
   out.has_age = vertex_age || texel_age;
+  // Per row, merged in row order afterwards: the counts and the height range without another
+  // pass over every texel.
+  struct RowTotals {
+    std::size_t covered = 0, rust = 0;
+    double height_min = std::numeric_limits<double>::infinity(), height_max = -std::numeric_limits<double>::infinity();
+  };
+  std::vector<RowTotals> row_totals(static_cast<std::size_t>(h));
 
   parallel_for_reporting(static_cast<std::size_t>(h), progress, [&](std::size_t row) {
     const int y = static_cast<int>(row);
@@ -160,11 +168,23 @@ PbrTexels evaluate_pbr_texels(const SurfaceMesh& mesh, const TexelCoverage& cove
       const double hole = std::clamp(get(kHole, x), 0.0, 1.0);
       out.opacity[i] = hole >= 0.5 ? 0.f : static_cast<float>(1.0 - hole);
       out.age[i] = out.has_age && out.rust[i] > 0 ? static_cast<float>(get(kAge, x)) : -1.f;
+      RowTotals& totals = row_totals[row];
+      ++totals.covered;
+      totals.rust += out.rust[i] > 0;
+      totals.height_min = std::min(totals.height_min, static_cast<double>(out.height[i]));
+      totals.height_max = std::max(totals.height_max, static_cast<double>(out.height[i]));
     }
   });
-  for (std::size_t i = 0; i < texels; ++i) {
-    out.covered_texels += coverage.triangle[i] >= 0;
-    out.rust_texels += out.rust[i] > 0;
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const RowTotals& totals : row_totals) {
+    out.covered_texels += totals.covered;
+    out.rust_texels += totals.rust;
+    lo = std::min(lo, totals.height_min);
+    hi = std::max(hi, totals.height_max);
+  }
+  if (lo <= hi) {
+    out.height_min = lo;
+    out.height_max = hi;
   }
   return out;
 }

@@ -34,6 +34,7 @@ struct PbrTexels {
   FloatPlane rust;     // 1 rust, 0 bare metal
   bool has_age = false;        // an "age" layer was given
   std::size_t rust_texels = 0, covered_texels = 0;
+  double height_min = 0, height_max = 0;  // over the covered texels (0, 0 when none is)
 };
 
 struct PbrLayers {

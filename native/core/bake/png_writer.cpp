@@ -1,6 +1,6 @@
 #include "core/bake/png_writer.h"
 
-#include <png.h>
+#include <zlib.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -9,7 +9,9 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <new>
 #include <stdexcept>
+#include <vector>
 
 #include "core/util/errors.h"
 
@@ -48,36 +50,38 @@ const SrgbTable& srgb_table() {
   return table;
 }
 
-struct ErrorSink {
-  char message[256] = "";
-};
-
-void on_error(png_structp png, png_const_charp text) {
-  auto* sink = static_cast<ErrorSink*>(png_get_error_ptr(png));
-  std::snprintf(sink->message, sizeof sink->message, "%s", text);
-  png_longjmp(png, 1);
-}
-
-void on_warning(png_structp, png_const_charp) {}
-
-// Rows of the file (top first) as 16-bit big-endian samples, encoded block by block.
+// The planes of a file and its size.
 struct RowSource {
   int width, height, channels;
   const std::vector<PngChannel>* planes;
-  std::vector<png_byte> block;  // kBlockRows rows
-  std::vector<png_bytep> rows;
 };
-constexpr int kBlockRows = 64;
 
-// Encodes file rows [first, first + count) into source.block, in parallel.
-void encode_block(RowSource& source, int first, int count) {
+// The file is written here rather than through libpng so that its deflate stream can be made in
+// parallel: the rows are cut into bands of a fixed size (from the image's width alone, so the
+// bytes do not depend on the number of threads), each band is filtered and deflated on its own
+// (a fresh dictionary, ending in a sync flush so the next band's blocks follow on a byte
+// boundary, the last one finishing the stream), and the bands' raw deflate data are joined into
+// one zlib stream with the Adler-32 of the whole (adler32_combine). Every row uses the Sub
+// filter (PNG 1.2 sect. 6.3: each byte less the byte of the previous pixel), which needs no
+// other row, so a band starts anywhere.
+constexpr std::size_t kBandBytes = std::size_t{1} << 18;  // filtered bytes per band, about
+
+struct Band {
+  std::vector<unsigned char> deflated;
+  uLong adler = 1;
+  std::size_t raw_bytes = 0;
+};
+
+// File rows [first, first + count) as filtered 16-bit big-endian samples, deflated.
+void deflate_band(const RowSource& source, int first, int count, bool last, int level, Band& band) {
   const std::size_t n = static_cast<std::size_t>(source.channels);
   const std::size_t row_bytes = static_cast<std::size_t>(source.width) * n * 2;
+  const std::size_t bpp = n * 2;
   const SrgbTable& srgb = srgb_table();
-  tbb::parallel_for(0, count, [&](int k) {
+  std::vector<unsigned char> raw(row_bytes), filtered((row_bytes + 1) * static_cast<std::size_t>(count));
+  for (int k = 0; k < count; ++k) {
     const int file_row = first + k;
     const std::size_t source_row = static_cast<std::size_t>(source.height - 1 - file_row) * static_cast<std::size_t>(source.width);
-    png_byte* out = source.block.data() + static_cast<std::size_t>(k) * row_bytes;
     for (std::size_t c = 0; c < n; ++c) {
       const PngChannel& ch = (*source.planes)[c];
       for (int x = 0; x < source.width; ++x) {
@@ -87,45 +91,73 @@ void encode_block(RowSource& source, int first, int count) {
         v = std::min(v, 1.0);
         if (ch.srgb) v = srgb(v);
         const auto q = static_cast<std::uint16_t>(v * 65535.0 + 0.5);
-        png_byte* sample = out + (static_cast<std::size_t>(x) * n + c) * 2;
-        sample[0] = static_cast<png_byte>(q >> 8);
-        sample[1] = static_cast<png_byte>(q & 0xff);
+        unsigned char* sample = raw.data() + (static_cast<std::size_t>(x) * n + c) * 2;
+        sample[0] = static_cast<unsigned char>(q >> 8);
+        sample[1] = static_cast<unsigned char>(q & 0xff);
       }
     }
-  });
+    unsigned char* out = filtered.data() + static_cast<std::size_t>(k) * (row_bytes + 1);
+    out[0] = 1;  // Sub
+    for (std::size_t i = 0; i < row_bytes; ++i)
+      out[1 + i] = static_cast<unsigned char>(raw[i] - (i >= bpp ? raw[i - bpp] : 0));
+  }
+  band.raw_bytes = filtered.size();
+  band.adler = adler32_z(1L, filtered.data(), filtered.size());
+
+  z_stream z{};
+  if (deflateInit2(&z, level, Z_DEFLATED, -15, 8, Z_DEFAULT_STRATEGY) != Z_OK) throw std::bad_alloc();
+  band.deflated.resize(deflateBound(&z, static_cast<uLong>(filtered.size())) + 16);
+  z.next_in = filtered.data();
+  z.avail_in = static_cast<uInt>(filtered.size());
+  z.next_out = band.deflated.data();
+  z.avail_out = static_cast<uInt>(band.deflated.size());
+  const int status = deflate(&z, last ? Z_FINISH : Z_SYNC_FLUSH);
+  const bool done = last ? status == Z_STREAM_END : status == Z_OK && z.avail_in == 0;
+  band.deflated.resize(band.deflated.size() - z.avail_out);
+  deflateEnd(&z);
+  if (!done) throw std::runtime_error("deflate failed");
 }
 
-// Everything libpng touches, kept free of C++ objects with destructors: libpng reports errors
-// by longjmp. Returns false with the message in sink.
-bool write_rows(std::FILE* file, RowSource& source, bool srgb, int level, ErrorSink& sink) {
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &sink, on_error, on_warning);
-  if (!png) return false;
-  png_infop info = png_create_info_struct(png);
-  if (!info) {
-    png_destroy_write_struct(&png, nullptr);
-    return false;
+void put32(std::vector<unsigned char>& out, std::uint32_t v) {
+  for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<unsigned char>(v >> shift));
+}
+
+// One PNG chunk: length, type, data, CRC-32 of type and data (PNG 1.2 sect. 3.2).
+bool write_chunk(std::FILE* file, const char* type, const unsigned char* data, std::size_t size) {
+  std::vector<unsigned char> head;
+  put32(head, static_cast<std::uint32_t>(size));
+  head.insert(head.end(), type, type + 4);
+  uLong crc = crc32_z(0L, head.data() + 4, 4);
+  if (size) crc = crc32_z(crc, data, size);
+  std::vector<unsigned char> tail;
+  put32(tail, static_cast<std::uint32_t>(crc));
+  return std::fwrite(head.data(), 1, head.size(), file) == head.size() &&
+         (size == 0 || std::fwrite(data, 1, size, file) == size) &&
+         std::fwrite(tail.data(), 1, tail.size(), file) == tail.size();
+}
+
+bool write_file(std::FILE* file, const RowSource& source, bool srgb, const std::vector<Band>& bands) {
+  static const unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  static const unsigned char kColorType[] = {0, 4, 2, 6};  // grey, grey + alpha, RGB, RGBA
+  std::vector<unsigned char> header;
+  put32(header, static_cast<std::uint32_t>(source.width));
+  put32(header, static_cast<std::uint32_t>(source.height));
+  // bit depth, colour type, deflate, adaptive filtering, no interlace
+  header.insert(header.end(), {16, kColorType[source.channels - 1], 0, 0, 0});
+  if (std::fwrite(kSignature, 1, 8, file) != 8 || !write_chunk(file, "IHDR", header.data(), header.size())) return false;
+  const unsigned char intent = 0;  // perceptual
+  if (srgb && !write_chunk(file, "sRGB", &intent, 1)) return false;
+  // zlib header: deflate with a 32 KiB window, no preset dictionary (0x7801 is a multiple of 31).
+  const unsigned char zlib_header[2] = {0x78, 0x01};
+  if (!write_chunk(file, "IDAT", zlib_header, 2)) return false;
+  uLong adler = 1;
+  for (const Band& band : bands) {
+    if (!band.deflated.empty() && !write_chunk(file, "IDAT", band.deflated.data(), band.deflated.size())) return false;
+    adler = adler32_combine(adler, band.adler, static_cast<z_off_t>(band.raw_bytes));
   }
-  if (setjmp(png_jmpbuf(png))) {
-    png_destroy_write_struct(&png, &info);
-    return false;
-  }
-  png_init_io(png, file);
-  png_set_compression_level(png, level);
-  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
-  static const int kColorType[] = {PNG_COLOR_TYPE_GRAY, PNG_COLOR_TYPE_GRAY_ALPHA, PNG_COLOR_TYPE_RGB,
-                                   PNG_COLOR_TYPE_RGB_ALPHA};
-  png_set_IHDR(png, info, static_cast<png_uint_32>(source.width), static_cast<png_uint_32>(source.height), 16,
-               kColorType[source.channels - 1], PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_BASE, PNG_FILTER_TYPE_BASE);
-  if (srgb) png_set_sRGB(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
-  png_write_info(png, info);
-  for (int first = 0; first < source.height; first += kBlockRows) {
-    const int count = std::min(kBlockRows, source.height - first);
-    encode_block(source, first, count);
-    png_write_rows(png, source.rows.data(), static_cast<png_uint_32>(count));
-  }
-  png_write_end(png, info);
-  png_destroy_write_struct(&png, &info);
-  return true;
+  std::vector<unsigned char> trailer;
+  put32(trailer, static_cast<std::uint32_t>(adler));
+  return write_chunk(file, "IDAT", trailer.data(), trailer.size()) && write_chunk(file, "IEND", nullptr, 0);
 }
 
 }  // namespace
@@ -136,20 +168,25 @@ void write_png16(const std::string& path, int width, int height, const std::vect
   if (width < 1 || height < 1) throw InvalidInput("write_png16: the image is empty");
   if (options.compression_level < 0 || options.compression_level > 9)
     throw InvalidInput("write_png16: compression level must be in [0, 9]");
-  RowSource source{width, height, static_cast<int>(channels.size()), &channels, {}, {}};
-  const std::size_t row_bytes = static_cast<std::size_t>(width) * channels.size() * 2;
-  source.block.resize(row_bytes * kBlockRows);
-  for (int k = 0; k < kBlockRows; ++k) source.rows.push_back(source.block.data() + static_cast<std::size_t>(k) * row_bytes);
+  const RowSource source{width, height, static_cast<int>(channels.size()), &channels};
+  const std::size_t row_bytes = static_cast<std::size_t>(width) * channels.size() * 2 + 1;
+  const int band_rows = static_cast<int>(std::max<std::size_t>(1, kBandBytes / row_bytes));
+  const int band_count = (height + band_rows - 1) / band_rows;
+  std::vector<Band> bands(static_cast<std::size_t>(band_count));
+  tbb::parallel_for(0, band_count, [&](int b) {
+    const int first = b * band_rows;
+    deflate_band(source, first, std::min(band_rows, height - first), b + 1 == band_count, options.compression_level,
+                 bands[static_cast<std::size_t>(b)]);
+  });
   const bool srgb = std::any_of(channels.begin(), channels.end(), [](const PngChannel& c) { return c.srgb; });
 
   std::FILE* file = std::fopen(path.c_str(), "wb");
   if (!file) throw std::runtime_error("cannot write '" + path + "': " + std::strerror(errno));
-  ErrorSink sink;
-  const bool written = write_rows(file, source, srgb, options.compression_level, sink);
+  const bool written = write_file(file, source, srgb, bands);
   const bool closed = std::fclose(file) == 0;
   if (!written || !closed) {
     std::remove(path.c_str());
-    throw std::runtime_error("cannot write '" + path + "': " + (sink.message[0] ? sink.message : "write error"));
+    throw std::runtime_error("cannot write '" + path + "': write error");
   }
 }
 

@@ -1,11 +1,12 @@
 // 16-bit PNG files of baked maps (grey, grey + alpha, RGB or RGBA). Blender's first pixel row
-// is the last PNG row, so rows are flipped on the way out and the map loads upright. The only
-// file that includes libpng.
+// is the last PNG row, so rows are flipped on the way out and the map loads upright. The file
+// is written with zlib directly (PNG 1.2: signature, IHDR, sRGB, IDAT, IEND), its rows deflated
+// in parallel bands that join into one zlib stream; the bytes are the same on any thread count.
 //
 // Each channel is a plane (row 0 at the bottom, TexelImage) mapped to clamp(value·scale +
 // offset, 0, 1), or the constant `offset` when it has no plane; sRGB channels get the sRGB
 // transfer curve (IEC 61966-2-1) and the file an sRGB chunk. zlib runs at a low level with the
-// Sub filter: maps compress nearly as well and several times faster than at libpng's default.
+// Sub filter: maps compress nearly as well and several times faster than at zlib's default.
 #pragma once
 
 #include <string>

@@ -2,12 +2,15 @@
 
 #include <gtest/gtest.h>
 #include <png.h>
+#include <tbb/global_control.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <stdexcept>
 #include <vector>
 
@@ -109,6 +112,40 @@ TEST(PngWriter, TabulatedSrgbCurveGivesTheExactSixteenBitCodes) {
   }
   EXPECT_LE(off_by_one, 20);  // of 8192
   std::remove(path.c_str());
+}
+
+TEST(PngWriter, ManyBandsJoinIntoOneStreamWithTheSameBytesOnAnyThreadCount) {
+  // 700 x 900 RGBA: 5601 filtered bytes a row, 46 rows a band, 20 bands (the last one short).
+  const int w = 700, h = 900;
+  std::vector<std::vector<float>> planes(4, std::vector<float>(static_cast<std::size_t>(w) * h));
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      for (int c = 0; c < 4; ++c)
+        planes[static_cast<std::size_t>(c)][static_cast<std::size_t>(y) * w + x] =
+            static_cast<float>(0.5 + 0.5 * std::sin(0.013 * x * (c + 1) + 0.007 * y * (4 - c)));
+  std::vector<PngChannel> channels;
+  for (const auto& p : planes) channels.push_back({p.data()});
+  const std::string one = temp("corrode_png_bands_1.png"), two = temp("corrode_png_bands_2.png");
+  {
+    const tbb::global_control single(tbb::global_control::max_allowed_parallelism, 1);
+    write_png16(one, w, h, channels);
+  }
+  write_png16(two, w, h, channels);
+  const ReadBack png = read_png(two);  // libpng checks the CRCs and the zlib stream's Adler-32
+  ASSERT_EQ(png.rows.size(), static_cast<std::size_t>(h));
+  for (int y : {0, 45, 46, 47, 451, 899})
+    for (int x : {0, 1, 350, 699})
+      for (int c = 0; c < 4; ++c) {
+        const float v = planes[static_cast<std::size_t>(c)][static_cast<std::size_t>(h - 1 - y) * w + x];
+        EXPECT_EQ(png.rows[static_cast<std::size_t>(y)][static_cast<std::size_t>(x) * 4 + c],
+                  static_cast<std::uint16_t>(v * 65535.0 + 0.5));
+      }
+  std::ifstream a(one, std::ios::binary), b(two, std::ios::binary);
+  const std::string bytes_one((std::istreambuf_iterator<char>(a)), {}), bytes_two((std::istreambuf_iterator<char>(b)), {});
+  EXPECT_GT(bytes_one.size(), 1000u);
+  EXPECT_EQ(bytes_one, bytes_two);
+  std::remove(one.c_str());
+  std::remove(two.c_str());
 }
 
 TEST(PngWriter, RefusesBadImagesAndUnwritablePaths) {
