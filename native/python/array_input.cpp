@@ -1,8 +1,11 @@
 #include "array_input.h"
 
+#include <algorithm>
 #include <cstdint>
-#include <limits>
+#include <span>
+#include <string>
 
+#include "core/mesh/mesh_arrays.h"
 #include "core/util/errors.h"
 
 namespace corrode::python {
@@ -16,53 +19,60 @@ void require_shape(const py::array& array, const std::string& name, const char* 
     throw InvalidInput(name + " must be C-contiguous");
 }
 
+// The array's elements as one flat span (C-contiguous, checked by require_shape).
 template <class T>
-std::vector<Vec3> read_positions(const py::array& array) {
-  const auto view = array.unchecked<T, 2>();
-  std::vector<Vec3> out(static_cast<std::size_t>(view.shape(0)));
-  for (py::ssize_t i = 0; i < view.shape(0); ++i)
-    out[static_cast<std::size_t>(i)] = {double(view(i, 0)), double(view(i, 1)), double(view(i, 2))};
-  return out;
+std::span<const T> flat(const py::array& array) {
+  return {static_cast<const T*>(array.data()), static_cast<std::size_t>(array.size())};
 }
 
-template <class T>
-std::vector<Triangle> read_triangles(const py::array& array, const std::string& name) {
-  const auto view = array.unchecked<T, 2>();
-  std::vector<Triangle> out(static_cast<std::size_t>(view.shape(0)));
-  for (py::ssize_t i = 0; i < view.shape(0); ++i) {
-    for (py::ssize_t k = 0; k < 3; ++k) {
-      const T index = view(i, k);
-      if (index < 0 || static_cast<std::int64_t>(index) > std::numeric_limits<std::uint32_t>::max())
-        throw InvalidInput(name + ": triangle " + std::to_string(i) + " has index " + std::to_string(index) +
-                           " out of range");
-      out[static_cast<std::size_t>(i)][static_cast<std::size_t>(k)] = static_cast<std::uint32_t>(index);
-    }
-  }
-  return out;
+bool holds(const py::array& array, const py::dtype& dtype) { return array.dtype().is(dtype); }
+
+void require_coordinates(const py::array& array, const std::string& name) {
+  require_shape(array, name, "N");
+  if (!holds(array, py::dtype::of<float>()) && !holds(array, py::dtype::of<double>()))
+    throw InvalidInput(name + " must be float32 or float64, got " + std::string(py::str(array.dtype())));
+}
+
+void require_indices(const py::array& array, const std::string& name) {
+  require_shape(array, name, "M");
+  if (!holds(array, py::dtype::of<std::int32_t>()) && !holds(array, py::dtype::of<std::int64_t>()))
+    throw InvalidInput(name + " must be int32 or int64, got " + std::string(py::str(array.dtype())));
+}
+
+template <class C>
+SurfaceMesh mesh_with_coordinates(std::span<const C> xyz, const py::array& triangles) {
+  if (holds(triangles, py::dtype::of<std::int32_t>()))
+    return mesh_from_flat_arrays(xyz, flat<std::int32_t>(triangles));
+  return mesh_from_flat_arrays(xyz, flat<std::int64_t>(triangles));
 }
 
 }  // namespace
 
 std::vector<Vec3> positions_from_array(const py::array& array, const std::string& name) {
-  require_shape(array, name, "N");
-  if (array.dtype().is(py::dtype::of<float>()))
-    return read_positions<float>(array);
-  if (array.dtype().is(py::dtype::of<double>())) return read_positions<double>(array);
-  throw InvalidInput(name + " must be float32 or float64, got " + std::string(py::str(array.dtype())));
+  require_coordinates(array, name);
+  if (holds(array, py::dtype::of<float>())) return positions_from_flat(flat<float>(array));
+  return positions_from_flat(flat<double>(array));
 }
 
 std::vector<Triangle> triangles_from_array(const py::array& array, const std::string& name) {
-  require_shape(array, name, "M");
-  if (array.dtype().is(py::dtype::of<std::int32_t>())) return read_triangles<std::int32_t>(array, name);
-  if (array.dtype().is(py::dtype::of<std::int64_t>())) return read_triangles<std::int64_t>(array, name);
-  throw InvalidInput(name + " must be int32 or int64, got " + std::string(py::str(array.dtype())));
+  require_indices(array, name);
+  try {
+    if (holds(array, py::dtype::of<std::int32_t>())) return triangles_from_flat(flat<std::int32_t>(array));
+    return triangles_from_flat(flat<std::int64_t>(array));
+  } catch (const IndexOutOfRange& e) {
+    throw InvalidInput(name + ": " + e.what());
+  }
 }
 
 SurfaceMesh mesh_from_arrays(const py::array& vertices, const py::array& triangles, const std::string& name) {
-  auto positions = positions_from_array(vertices, name + " vertices");
-  auto tris = triangles_from_array(triangles, name + " triangles");
+  require_coordinates(vertices, name + " vertices");
+  require_indices(triangles, name + " triangles");
   try {
-    return SurfaceMesh(std::move(positions), std::move(tris));
+    if (holds(vertices, py::dtype::of<float>()))
+      return mesh_with_coordinates(flat<float>(vertices), triangles);
+    return mesh_with_coordinates(flat<double>(vertices), triangles);
+  } catch (const IndexOutOfRange& e) {
+    throw InvalidInput(name + " triangles: " + e.what());
   } catch (const InvalidInput& e) {
     throw InvalidInput(name + ": " + e.what());
   }

@@ -26,6 +26,7 @@
 #include <memory>
 #include <optional>
 #include <set>
+#include <span>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -35,6 +36,7 @@
 #include "core/fields/curvature.h"
 #include "core/fields/environment_fields.h"
 #include "core/fields/salt_noise.h"
+#include "core/mesh/mesh_arrays.h"
 #include "core/mesh/shape_generators.h"
 #include "core/rays/ray_scene.h"
 #include "core/seawater/simulation/seawater_simulation.h"
@@ -134,24 +136,12 @@ RawArrays raw_arrays(const SurfaceMesh& mesh) {
   return raw;
 }
 
-// Mesh ingest as native/python/array_input.cpp does it: widen the positions, range-check and
-// narrow the indices, then build and validate the SurfaceMesh (connectivity, normals, bounds).
+// Mesh ingest as the Python binding does it (native/python/array_input.cpp calls the same
+// function): widen the positions, range-check and narrow the indices, then build and validate
+// the SurfaceMesh (connectivity, normals, bounds).
 SurfaceMesh ingest(const RawArrays& raw) {
-  std::vector<Vec3> positions(raw.positions.size() / 3);
-  for (std::size_t i = 0; i < positions.size(); ++i)
-    positions[i] = {double(raw.positions[3 * i]), double(raw.positions[3 * i + 1]),
-                    double(raw.positions[3 * i + 2])};
-  std::vector<Triangle> triangles(raw.triangles.size() / 3);
-  for (std::size_t i = 0; i < triangles.size(); ++i)
-    for (std::size_t k = 0; k < 3; ++k) {
-      const std::int32_t index = raw.triangles[3 * i + k];
-      if (index < 0) {
-        std::fprintf(stderr, "negative index in the bench mesh\n");
-        std::exit(1);
-      }
-      triangles[i][k] = static_cast<std::uint32_t>(index);
-    }
-  return SurfaceMesh(std::move(positions), std::move(triangles));
+  return mesh_from_flat_arrays(std::span<const float>(raw.positions),
+                               std::span<const std::int32_t>(raw.triangles));
 }
 
 FieldSettings bench_settings() {

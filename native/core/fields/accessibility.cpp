@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/fields/ray_sampling.h"
+#include "core/fields/progress_chunks.h"
 #include "core/util/errors.h"
 #include "core/util/parallel.h"
 
@@ -50,9 +51,9 @@ std::vector<float> compute_accessibility(const SurfaceMesh& mesh, const RayScene
   std::vector<float> result(mesh.vertex_count(), 0.0f);
   const double eps = ray_epsilon(mesh);
   const float tnear = static_cast<float>(eps);
-  // At least ~1k vertices per chunk: each chunk ends in a join of all threads, which small
-  // meshes would otherwise pay 64 times for.
-  const std::size_t chunks = std::clamp<std::size_t>(mesh.vertex_count() / 1024, 1, 64);
+  // Few chunks: each ends in a join where threads wait for the slowest's last vertices, which
+  // at 1k vertices per chunk cost a tenth of the stage on 10k-100k triangle meshes.
+  const std::size_t chunks = progress_chunks(mesh.vertex_count(), kRayVerticesPerChunk);
   const auto at_vertex = [&](std::size_t v) {
     const Vec3& n = mesh.vertex_normal(v);
     if (length_squared(n) == 0 || max_radius == 0) return;  // isolated vertex: no sphere

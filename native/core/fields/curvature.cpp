@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/fields/progress_chunks.h"
 #include "core/util/errors.h"
 #include "core/util/parallel.h"
 
@@ -283,39 +284,60 @@ Curvature compute_curvature(const SurfaceMesh& mesh, double radius, Progress::Sp
   if (!std::isfinite(radius) || radius < 0)
     throw InvalidInput("curvature radius must be finite and >= 0, got " + std::to_string(radius));
   const std::size_t n = mesh.vertex_count();
-  const double split = radius > 0 ? 0.2 : 1.0;  // share of the progress span for the one-ring pass
+  constexpr double split = 0.2;  // share of the span for the ball estimate's one-ring pass
   auto sub = [&](double from, double to) {
     const double b = progress.begin(), e = progress.end();
     return Progress::Span(progress.progress(), b + (e - b) * from, b + (e - b) * to, progress.stage());
   };
 
-  std::vector<OneRing> rings(n);
-  parallel_for_reporting(n, sub(0.0, split), [&](std::size_t v) { rings[v] = one_ring(mesh, v); });
-
   Curvature out;
-  out.gaussian.assign(n, 0.0);
-  out.mean.assign(n, 0.0);
-  out.max_principal.assign(n, 0.0);
+  out.gaussian.resize(n);
+  out.mean.resize(n);
+  out.max_principal.resize(n);
   out.mixed_area.resize(n);
-  for (std::size_t v = 0; v < n; ++v) out.mixed_area[v] = rings[v].area;
+  // Both estimates end alike: non-finite pairs read as flat, then kappa_1 from the pair.
+  const auto finish = [&](std::size_t v, double gaussian, double mean) {
+    if (!std::isfinite(gaussian) || !std::isfinite(mean)) gaussian = mean = 0;
+    out.gaussian[v] = gaussian;
+    out.mean[v] = mean;
+    out.max_principal[v] = max_principal(gaussian, mean);
+  };
 
   if (radius == 0) {
-    for (std::size_t v = 0; v < n; ++v) {
-      if (!(rings[v].area > 0)) continue;
-      out.gaussian[v] = rings[v].gaussian / rings[v].area;
-      out.mean[v] = rings[v].mean / rings[v].area;
-    }
-  } else {
-    const EdgeBends bends = edge_bends(mesh);
-    tbb::enumerable_thread_specific<WalkScratch> scratch;
-    parallel_for_reporting(n, sub(split, 1.0), [&](std::size_t v) {
-      ball_curvature(mesh, bends, rings, v, radius, scratch.local(), out.gaussian[v], out.mean[v]);
-    });
+    // Everything from the vertex's own one ring: one pass.
+    parallel_for_reporting(
+        n, progress,
+        [&](std::size_t v) {
+          const OneRing ring = one_ring(mesh, v);
+          out.mixed_area[v] = ring.area;
+          if (ring.area > 0)
+            finish(v, ring.gaussian / ring.area, ring.mean / ring.area);
+          else
+            finish(v, 0.0, 0.0);
+        },
+        progress_chunks(n, kCheapVerticesPerChunk));
+    return out;
   }
-  for (std::size_t v = 0; v < n; ++v) {
-    if (!std::isfinite(out.gaussian[v]) || !std::isfinite(out.mean[v])) out.gaussian[v] = out.mean[v] = 0;
-    out.max_principal[v] = max_principal(out.gaussian[v], out.mean[v]);
-  }
+
+  // The ball walk reads the angle defects of the vertices it reaches: one-rings first.
+  std::vector<OneRing> rings(n);
+  parallel_for_reporting(
+      n, sub(0.0, split),
+      [&](std::size_t v) {
+        rings[v] = one_ring(mesh, v);
+        out.mixed_area[v] = rings[v].area;
+      },
+      progress_chunks(n, kCheapVerticesPerChunk));
+  const EdgeBends bends = edge_bends(mesh);
+  tbb::enumerable_thread_specific<WalkScratch> scratch;
+  parallel_for_reporting(
+      n, sub(split, 1.0),
+      [&](std::size_t v) {
+        double gaussian, mean;
+        ball_curvature(mesh, bends, rings, v, radius, scratch.local(), gaussian, mean);
+        finish(v, gaussian, mean);
+      },
+      progress_chunks(n, kRayVerticesPerChunk));
   return out;
 }
 

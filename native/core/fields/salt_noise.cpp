@@ -7,6 +7,7 @@
 #include <string>
 #include <utility>
 
+#include "core/fields/progress_chunks.h"
 #include "core/util/errors.h"
 #include "core/util/parallel.h"
 #include "core/util/random.h"
@@ -58,6 +59,11 @@ SolidNoise::SolidNoise(std::uint64_t seed, int octaves, double lacunarity, doubl
   Random random(seed, kPermutationStream);
   for (std::uint64_t i = 255; i > 0; --i) std::swap(perm_[i], perm_[random.below(i + 1)]);
   std::copy(perm_.begin(), perm_.begin() + 256, perm_.begin() + 256);
+  // Each octave is shifted by a fixed pseudo-random offset (see fractal()), drawn once here.
+  for (int o = 0; o < octaves_; ++o) {
+    Random draw(0, kOffsetStream, static_cast<std::uint64_t>(o));
+    offsets_.push_back({draw.uniform() * 256, draw.uniform() * 256, draw.uniform() * 256});
+  }
 }
 
 double SolidNoise::gradient(const Vec3& p) const {
@@ -82,9 +88,7 @@ double SolidNoise::fractal(const Vec3& p) const {
   // octaves (gradient noise is 0 at integer points) do not line up at the origin.
   double sum = 0, amplitude = 1, frequency = 1, total = 0;
   for (int o = 0; o < octaves_; ++o) {
-    Random random(0, kOffsetStream, static_cast<std::uint64_t>(o));
-    const Vec3 offset{random.uniform() * 256, random.uniform() * 256, random.uniform() * 256};
-    sum += amplitude * gradient(p * frequency + offset);
+    sum += amplitude * gradient(p * frequency + offsets_[static_cast<std::size_t>(o)]);
     total += amplitude;
     amplitude *= gain_;
     frequency *= lacunarity_;
@@ -98,10 +102,13 @@ std::vector<float> compute_salt(const SurfaceMesh& mesh, double scale, std::uint
     throw InvalidInput("salt scale must be a positive number of metres, got " + std::to_string(scale));
   const SolidNoise noise(seed);
   std::vector<float> salt(mesh.vertex_count());
-  parallel_for_reporting(mesh.vertex_count(), progress, [&](std::size_t v) {
-    const double f = noise.fractal(mesh.position(v) / scale);
-    salt[v] = static_cast<float>(std::clamp(0.5 + 0.5 * f / kSaltSpread, 0.0, 1.0));
-  });
+  parallel_for_reporting(
+      mesh.vertex_count(), progress,
+      [&](std::size_t v) {
+        const double f = noise.fractal(mesh.position(v) / scale);
+        salt[v] = static_cast<float>(std::clamp(0.5 + 0.5 * f / kSaltSpread, 0.0, 1.0));
+      },
+      progress_chunks(mesh.vertex_count(), kCheapVerticesPerChunk));
   return salt;
 }
 

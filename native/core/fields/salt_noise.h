@@ -22,6 +22,7 @@ class SolidNoise {
 
  private:
   std::vector<int> perm_;  // 512 entries: a permutation of 0..255, twice
+  std::vector<Vec3> offsets_;  // per octave
   int octaves_;
   double lacunarity_, gain_;
 };

@@ -1,151 +1,229 @@
 #include "core/mesh/surface_mesh.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
+#include <atomic>
 #include <cmath>
-#include <limits>
-#include <sstream>
+#include <cstring>
 #include <utility>
 
-#include "core/util/errors.h"
+#include "core/mesh/mesh_validation.h"
 
 namespace corrode {
 
-SurfaceMesh::SurfaceMesh(std::vector<Vec3> positions, std::vector<Triangle> triangles)
-    : positions_(std::move(positions)), triangles_(std::move(triangles)) {
-  validate();
-  build_triangle_geometry();
-  build_vertex_rows();
-  build_vertex_normals();
+namespace {
+
+// Elements per parallel task. Every pass computes each element from the arrays alone, so the
+// split never changes a result; the bounds combine their blocks in order (see bounds_of).
+constexpr std::size_t kGrain = 4096;
+
+template <class Body>
+void parallel_blocks(std::size_t count, Body&& body) {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, kGrain),
+                    [&](const tbb::blocked_range<std::size_t>& r) { body(r.begin(), r.end()); });
 }
 
-void SurfaceMesh::validate() const {
-  if (positions_.empty()) throw InvalidInput("mesh has no vertices");
-  if (triangles_.empty()) throw InvalidInput("mesh has no triangles");
-  if (positions_.size() > std::numeric_limits<std::uint32_t>::max())
-    throw InvalidInput("mesh has more vertices than 32-bit indices can address");
-  for (std::size_t v = 0; v < positions_.size(); ++v) {
-    const Vec3& p = positions_[v];
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
-      std::ostringstream message;
-      message << "vertex " << v << " has a non-finite coordinate";
-      throw InvalidInput(message.str());
+Vec3 min3(const Vec3& a, const Vec3& b) {
+  return {std::min(a.x, b.x), std::min(a.y, b.y), std::min(a.z, b.z)};
+}
+Vec3 max3(const Vec3& a, const Vec3& b) {
+  return {std::max(a.x, b.x), std::max(a.y, b.y), std::max(a.z, b.z)};
+}
+
+}  // namespace
+
+SurfaceMesh::SurfaceMesh(std::vector<Vec3> positions, std::vector<Triangle> triangles)
+    : positions_(std::move(positions)), triangles_(std::move(triangles)) {
+  validate_and_bound();
+  build();
+}
+
+SurfaceMesh::SurfaceMesh(std::vector<Vec3> positions, std::vector<Triangle> triangles,
+                         const Vec3& bounds_min, const Vec3& bounds_max)
+    : positions_(std::move(positions)),
+      triangles_(std::move(triangles)),
+      bounds_min_(bounds_min),
+      bounds_max_(bounds_max) {
+  build();
+}
+
+void SurfaceMesh::validate_and_bound() {
+  const std::size_t n = positions_.size(), m = triangles_.size();
+  mesh_validation::check_counts(n, m);
+  // Per block of positions: all accepted, and the block's bounds. std::min / std::max keep the
+  // first of equal values (-0 before 0), so combining the blocks in order gives exactly the
+  // bounds of one pass from the first position.
+  const std::size_t blocks = (n + kGrain - 1) / kGrain;
+  struct Block {
+    bool accepted;
+    Vec3 lo, hi;
+  };
+  std::vector<Block> block(blocks);
+  tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
+    const std::size_t begin = b * kGrain, end = std::min(n, begin + kGrain);
+    Block out{true, positions_[begin], positions_[begin]};
+    for (std::size_t v = begin; v < end; ++v) {
+      const Vec3& p = positions_[v];
+      out.accepted = out.accepted && mesh_validation::position_accepted(p);
+      out.lo = min3(out.lo, p);
+      out.hi = max3(out.hi, p);
     }
-    if (std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)}) > kMaxCoordinate) {
-      std::ostringstream message;
-      message << "vertex " << v << " has a coordinate beyond " << kMaxCoordinate << " m";
-      throw InvalidInput(message.str());
+    block[b] = out;
+  });
+  bounds_min_ = bounds_max_ = positions_[0];
+  for (const Block& b : block) {
+    if (!b.accepted) {
+      for (std::size_t v = 0; v < n; ++v)
+        if (!mesh_validation::position_accepted(positions_[v]))
+          mesh_validation::refuse_position(v, positions_[v]);
     }
+    bounds_min_ = min3(bounds_min_, b.lo);
+    bounds_max_ = max3(bounds_max_, b.hi);
   }
-  const std::size_t n = positions_.size();
-  for (std::size_t t = 0; t < triangles_.size(); ++t) {
-    for (std::uint32_t index : triangles_[t]) {
-      if (index >= n) {
-        std::ostringstream message;
-        message << "triangle " << t << " refers to vertex " << index << " but the mesh has " << n
-                << " vertices";
-        throw InvalidInput(message.str());
-      }
-    }
+  std::atomic<bool> triangles_accepted{true};
+  parallel_blocks(m, [&](std::size_t begin, std::size_t end) {
+    bool accepted = true;
+    for (std::size_t t = begin; t < end; ++t)
+      accepted = accepted && mesh_validation::triangle_accepted(triangles_[t], n);
+    if (!accepted) triangles_accepted.store(false, std::memory_order_relaxed);
+  });
+  if (!triangles_accepted.load()) {
+    for (std::size_t t = 0; t < m; ++t)
+      if (!mesh_validation::triangle_accepted(triangles_[t], n))
+        mesh_validation::refuse_triangle(t, triangles_[t], n);
   }
+}
+
+void SurfaceMesh::build() {
+  // Every array at its final size (or a bound of it) in one block; see mesh_storage.h.
+  const std::size_t n = positions_.size(), m = triangles_.size();
+  using S = MeshStorage;
+  storage_ = std::make_shared<MeshStorage>(
+      S::bytes_for<std::uint8_t>(m) + S::bytes_for<double>(m) + S::bytes_for<Vec3>(m) +
+      S::bytes_for<double>(m) + S::bytes_for<std::size_t>(n + 1) + S::bytes_for<std::uint32_t>(3 * m) +
+      S::bytes_for<Vec3>(n) + S::bytes_for<std::uint8_t>(n) + S::bytes_for<std::size_t>(n + 1) +
+      S::bytes_for<std::uint32_t>(6 * m));
+  degenerate_ = storage_->take<std::uint8_t>(m);
+  areas_ = storage_->take<double>(m);
+  face_normals_ = storage_->take<Vec3>(m);
+  edge_sums_ = storage_->take<double>(m);
+  vertex_triangle_start_ = storage_->take<std::size_t>(n + 1);
+  vertex_triangle_index_ = storage_->take<std::uint32_t>(3 * m);  // trimmed to its rows' total
+  vertex_normals_ = storage_->take<Vec3>(n);
+  boundary_ = storage_->take<std::uint8_t>(n);
+  neighbour_start_ = storage_->take<std::size_t>(n + 1);
+  // At most two neighbours per incident triangle, 3 corners per triangle.
+  room_ = storage_->take<std::uint32_t>(6 * m);
+  build_triangle_geometry();
+  build_vertex_triangles();
+  build_vertex_normals_and_neighbours();
 }
 
 void SurfaceMesh::build_triangle_geometry() {
   const std::size_t m = triangles_.size();
-  degenerate_.assign(m, 0);
-  areas_.assign(m, 0.0);
-  face_normals_.assign(m, Vec3{});
-  bounds_min_ = bounds_max_ = positions_[0];
-  for (const Vec3& p : positions_) {
-    bounds_min_ = {std::min(bounds_min_.x, p.x), std::min(bounds_min_.y, p.y), std::min(bounds_min_.z, p.z)};
-    bounds_max_ = {std::max(bounds_max_.x, p.x), std::max(bounds_max_.y, p.y), std::max(bounds_max_.z, p.z)};
-  }
+  // Each triangle's edge lengths go to edge_sums_, summed afterwards in triangle order: the mean
+  // is then the same to the last bit however the triangles were shared among threads.
+  const MeshArray<double> edge_sums = edge_sums_;
+  parallel_blocks(m, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t t = begin; t < end; ++t) {
+      degenerate_[t] = 1;
+      areas_[t] = 0.0;
+      face_normals_[t] = Vec3{};
+      edge_sums[t] = 0.0;
+      const auto [a, b, c] = triangles_[t];
+      if (a == b || b == c || a == c) continue;
+      const Vec3 e1 = positions_[b] - positions_[a];
+      const Vec3 e2 = positions_[c] - positions_[a];
+      const Vec3 n = cross(e1, e2);
+      const double twice_area = length(n);
+      // Zero area relative to the edges' own scale, so tiny but well-shaped triangles survive.
+      const double scale = std::max({length_squared(e1), length_squared(e2), length_squared(e2 - e1)});
+      if (!(twice_area > 1e-12 * scale) || !std::isfinite(twice_area)) continue;
+      degenerate_[t] = 0;
+      areas_[t] = 0.5 * twice_area;
+      face_normals_[t] = n / twice_area;
+      edge_sums[t] = length(e1) + length(e2) + length(e2 - e1);
+    }
+  });
   double edge_sum = 0;
   std::size_t edge_count = 0;
   for (std::size_t t = 0; t < m; ++t) {
-    const auto [a, b, c] = triangles_[t];
-    if (a == b || b == c || a == c) {
-      degenerate_[t] = 1;
-      continue;
-    }
-    const Vec3 e1 = positions_[b] - positions_[a];
-    const Vec3 e2 = positions_[c] - positions_[a];
-    const Vec3 n = cross(e1, e2);
-    const double twice_area = length(n);
-    // Zero area relative to the edges' own scale, so tiny but well-shaped triangles survive.
-    const double scale = std::max({length_squared(e1), length_squared(e2), length_squared(e2 - e1)});
-    if (!(twice_area > 1e-12 * scale) || !std::isfinite(twice_area)) {
-      degenerate_[t] = 1;
-      continue;
-    }
-    areas_[t] = 0.5 * twice_area;
-    face_normals_[t] = n / twice_area;
-    edge_sum += length(e1) + length(e2) + length(e2 - e1);
+    if (degenerate_[t]) continue;
+    edge_sum += edge_sums[t];
     edge_count += 3;
   }
   mean_edge_length_ = edge_count ? edge_sum / static_cast<double>(edge_count) : 0.0;
 }
 
-void SurfaceMesh::build_vertex_rows() {
-  const std::size_t n = positions_.size();
-  const std::size_t m = triangles_.size();
-
-  // vertex -> triangles, as compressed rows (counting pass, then fill).
-  vertex_triangle_start_.assign(n + 1, 0);
+void SurfaceMesh::build_vertex_triangles() {
+  // vertex -> non-degenerate triangles as compressed rows, each row in ascending triangle order
+  // (the order the normals and curvature sum in). One serial counting pass and one filling pass:
+  // start[v + 1] first counts v's triangles, then holds where v's row begins and serves as its
+  // cursor, ending where the row ends, which is where v + 1's begins.
+  const std::size_t n = positions_.size(), m = triangles_.size();
+  std::size_t* start = vertex_triangle_start_.data();
+  std::fill(start, start + n + 1, std::size_t{0});
   for (std::size_t t = 0; t < m; ++t) {
     if (degenerate_[t]) continue;
-    for (std::uint32_t v : triangles_[t]) ++vertex_triangle_start_[v + 1];
+    for (std::uint32_t v : triangles_[t]) ++start[v + 1];
   }
-  for (std::size_t v = 0; v < n; ++v) vertex_triangle_start_[v + 1] += vertex_triangle_start_[v];
-  vertex_triangle_index_.resize(vertex_triangle_start_[n]);
-  {
-    std::vector<std::size_t> cursor(vertex_triangle_start_.begin(), vertex_triangle_start_.end() - 1);
-    for (std::size_t t = 0; t < m; ++t) {
-      if (degenerate_[t]) continue;
-      for (std::uint32_t v : triangles_[t]) vertex_triangle_index_[cursor[v]++] = static_cast<std::uint32_t>(t);
-    }
-  }
-
-  // vertex -> neighbours: the other two corners of each incident triangle, sorted and unique.
-  // An edge is on the boundary when exactly one triangle uses it; count uses per (v, w) pair.
-  neighbour_start_.assign(n + 1, 0);
-  boundary_.assign(n, 0);
-  std::vector<std::uint32_t> row;
-  for (std::size_t v = 0; v < n; ++v) {
-    row.clear();
-    for (std::uint32_t t : vertex_triangles(v)) {
-      for (std::uint32_t w : triangles_[t])
-        if (w != v) row.push_back(w);
-    }
-    std::sort(row.begin(), row.end());
-    // Each neighbour appears once per triangle sharing edge (v, w): once means a boundary edge.
-    for (std::size_t i = 0; i < row.size();) {
-      std::size_t j = i;
-      while (j < row.size() && row[j] == row[i]) ++j;
-      if (j - i == 1) boundary_[v] = 1;
-      i = j;
-    }
-    row.erase(std::unique(row.begin(), row.end()), row.end());
-    neighbour_start_[v + 1] = neighbour_start_[v] + row.size();
-    neighbour_index_.insert(neighbour_index_.end(), row.begin(), row.end());
+  std::size_t total = 0;
+  for (std::size_t v = 0; v < n; ++v) total += std::exchange(start[v + 1], total);
+  vertex_triangle_index_ = {vertex_triangle_index_.data(), total};
+  std::uint32_t* index = vertex_triangle_index_.data();
+  for (std::size_t t = 0; t < m; ++t) {
+    if (degenerate_[t]) continue;
+    for (std::uint32_t v : triangles_[t]) index[start[v + 1]++] = static_cast<std::uint32_t>(t);
   }
 }
 
-void SurfaceMesh::build_vertex_normals() {
+void SurfaceMesh::build_vertex_normals_and_neighbours() {
   const std::size_t n = positions_.size();
-  vertex_normals_.assign(n, Vec3{});
-  for (std::size_t v = 0; v < n; ++v) {
-    Vec3 sum{};
-    for (std::uint32_t t : vertex_triangles(v)) {
-      const Triangle& tri = triangles_[t];
-      const int corner = tri[0] == v ? 0 : (tri[1] == v ? 1 : 2);
-      const Vec3& p = positions_[v];
-      const Vec3 a = normalized(positions_[tri[(corner + 1) % 3]] - p);
-      const Vec3 b = normalized(positions_[tri[(corner + 2) % 3]] - p);
-      const double angle = std::acos(std::clamp(dot(a, b), -1.0, 1.0));
-      sum += face_normals_[t] * angle;
+  // A vertex's neighbours are gathered, sorted and made unique in room_ at twice its triangle
+  // row's offset, then packed at the head of room_ once the rows' lengths are known.
+  parallel_blocks(n, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t v = begin; v < end; ++v) {
+      // Angle-weighted normal, summed in the row's (ascending triangle) order.
+      Vec3 sum{};
+      std::uint32_t* row = room_.data() + 2 * vertex_triangle_start_[v];
+      std::size_t size = 0;
+      for (std::uint32_t t : vertex_triangles(v)) {
+        const Triangle& tri = triangles_[t];
+        const int corner = tri[0] == v ? 0 : (tri[1] == v ? 1 : 2);
+        const Vec3& p = positions_[v];
+        const Vec3 a = normalized(positions_[tri[(corner + 1) % 3]] - p);
+        const Vec3 b = normalized(positions_[tri[(corner + 2) % 3]] - p);
+        const double angle = std::acos(std::clamp(dot(a, b), -1.0, 1.0));
+        sum += face_normals_[t] * angle;
+        for (std::uint32_t w : tri)
+          if (w != v) row[size++] = w;
+      }
+      vertex_normals_[v] = normalized(sum);
+      // Each neighbour appears once per triangle sharing edge (v, w): once means a boundary edge.
+      std::sort(row, row + size);
+      bool boundary = false;
+      for (std::size_t i = 0; i < size;) {
+        std::size_t j = i;
+        while (j < size && row[j] == row[i]) ++j;
+        if (j - i == 1) boundary = true;
+        i = j;
+      }
+      boundary_[v] = boundary ? 1 : 0;
+      neighbour_start_[v + 1] = static_cast<std::size_t>(std::unique(row, row + size) - row);
     }
-    vertex_normals_[v] = normalized(sum);
+  });
+  neighbour_start_[0] = 0;
+  for (std::size_t v = 0; v < n; ++v) neighbour_start_[v + 1] += neighbour_start_[v];
+  // In vertex order a row never moves right (a row is at most as long as its room) nor onto a
+  // later row not yet moved, so the packing is done in place.
+  for (std::size_t v = 0; v < n; ++v) {
+    const std::size_t size = neighbour_start_[v + 1] - neighbour_start_[v];
+    std::memmove(room_.data() + neighbour_start_[v], room_.data() + 2 * vertex_triangle_start_[v],
+                 size * sizeof(std::uint32_t));
   }
+  neighbour_index_ = {room_.data(), neighbour_start_[n]};
 }
 
 }  // namespace corrode

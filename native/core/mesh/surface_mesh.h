@@ -11,10 +11,12 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
 #include "core/math/vec3.h"
+#include "core/mesh/mesh_storage.h"
 
 namespace corrode {
 
@@ -59,7 +61,7 @@ class SurfaceMesh {
   }
   // Angle-weighted unit vertex normal (Thürmer & Wüthrich); zero for isolated vertices.
   const Vec3& vertex_normal(std::size_t v) const { return vertex_normals_[v]; }
-  const std::vector<Vec3>& vertex_normals() const { return vertex_normals_; }
+  std::span<const Vec3> vertex_normals() const { return vertex_normals_.view(); }
   // True when v lies on an edge used by exactly one non-degenerate triangle.
   bool is_boundary_vertex(std::size_t v) const { return boundary_[v] != 0; }
 
@@ -71,22 +73,35 @@ class SurfaceMesh {
   double mean_edge_length() const { return mean_edge_length_; }
 
  private:
-  void validate() const;
+  // mesh_from_flat_arrays (mesh_arrays.cpp) checks the host's arrays while it converts them and
+  // finds their bounds on the way; it builds through the constructor below, which skips validate().
+  friend struct FlatArrayIngest;
+  SurfaceMesh(std::vector<Vec3> positions, std::vector<Triangle> triangles, const Vec3& bounds_min,
+              const Vec3& bounds_max);
+
+  // Checks the arrays as the constructor's comment says and finds the bounds, in parallel.
+  void validate_and_bound();
+  // Everything derived from the checked arrays, in parallel where it pays.
+  void build();
   void build_triangle_geometry();
-  void build_vertex_rows();
-  void build_vertex_normals();
+  void build_vertex_triangles();
+  void build_vertex_normals_and_neighbours();
 
   std::vector<Vec3> positions_;
   std::vector<Triangle> triangles_;
-  std::vector<std::uint8_t> degenerate_;
-  std::vector<double> areas_;
-  std::vector<Vec3> face_normals_;
-  std::vector<std::size_t> vertex_triangle_start_;
-  std::vector<std::uint32_t> vertex_triangle_index_;
-  std::vector<std::size_t> neighbour_start_;
-  std::vector<std::uint32_t> neighbour_index_;
-  std::vector<Vec3> vertex_normals_;
-  std::vector<std::uint8_t> boundary_;
+  // The derived arrays below are views into storage_ (shared by copies: they never change).
+  std::shared_ptr<MeshStorage> storage_;
+  MeshArray<std::uint8_t> degenerate_;
+  MeshArray<double> areas_;
+  MeshArray<Vec3> face_normals_;
+  MeshArray<std::size_t> vertex_triangle_start_;
+  MeshArray<std::uint32_t> vertex_triangle_index_;
+  MeshArray<std::size_t> neighbour_start_;
+  MeshArray<std::uint32_t> neighbour_index_;
+  MeshArray<Vec3> vertex_normals_;
+  MeshArray<std::uint8_t> boundary_;
+  MeshArray<double> edge_sums_;      // per triangle, for mean_edge_length_ (build only)
+  MeshArray<std::uint32_t> room_;    // neighbour rows gathered, then packed at its head (build only)
   Vec3 bounds_min_, bounds_max_;
   double mean_edge_length_ = 0;
 };

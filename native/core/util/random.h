@@ -33,6 +33,8 @@ class Random {
       : state_(hash_combine(seed, stream, index)) {}
   constexpr std::uint64_t next_bits() { return mix64(state_ += 0x9e3779b97f4a7c15ull); }
   constexpr double uniform() { return to_unit_double(next_bits()); }  // [0, 1)
+  // Moves on as `draws` calls of next_bits() would (SplitMix64's state is a counter).
+  constexpr void skip(std::uint64_t draws) { state_ += draws * 0x9e3779b97f4a7c15ull; }
   // Uniform integer in [0, n), n > 0 (Lemire's multiply-shift, bias below 2^-32 for n < 2^32).
   constexpr std::uint64_t below(std::uint64_t n) {
     return static_cast<std::uint64_t>((static_cast<uint128>(next_bits()) * n) >> 64);

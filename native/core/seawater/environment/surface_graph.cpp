@@ -19,7 +19,7 @@ constexpr std::uint64_t kCountStream = 0x67a9c0u;   // rounding of each triangle
 constexpr std::uint64_t kPointStream = 0x67a9c1u;   // candidate positions, per triangle
 constexpr std::uint64_t kOrderStream = 0x67a9c2u;   // candidate visiting order
 constexpr double kFallbackRadius = 2.5;             // x h, for nodes left without edges
-constexpr double kMaxCandidates = 64e6;             // memory guard (about 4 GB of candidates)
+constexpr double kMaxCandidates = 64e6;             // memory guard (about 1 GB of candidates)
 
 void check_settings(const SurfaceGraphSettings& s) {
   auto require = [](bool ok, const char* what) {
@@ -77,53 +77,59 @@ void SurfaceGraph::sample(const SurfaceMesh& mesh) {
   for (std::size_t t = 0; t < tri_count; ++t) offset[t + 1] += offset[t];
   const std::size_t candidate_count = offset[tri_count];
 
+  // A candidate is its key, its index and its triangle (16 bytes, the same order as sorting
+  // (key, index)); its point is drawn again from the triangle's stream when it is visited, so
+  // the candidates' memory is a quarter of what storing the points would take.
   struct Candidate {
-    Vec3 position;
-    double b1, b2;
-    std::uint32_t triangle;
+    std::uint64_t key;
+    std::uint32_t index, triangle;
+    bool operator<(const Candidate& o) const { return key != o.key ? key < o.key : index < o.index; }
   };
-  std::vector<Candidate> candidates(candidate_count);
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> order(candidate_count);
+  std::vector<Candidate> order(candidate_count);
   tbb::parallel_for(std::size_t{0}, tri_count, [&](std::size_t t) {
-    if (offset[t] == offset[t + 1]) return;
-    const Triangle& tri = mesh.triangle(t);
-    const Vec3& a = mesh.position(tri[0]);
-    const Vec3& b = mesh.position(tri[1]);
-    const Vec3& c = mesh.position(tri[2]);
-    Random random(settings_.seed, kPointStream, t);
-    for (std::size_t k = offset[t]; k < offset[t + 1]; ++k) {
-      double r1 = random.uniform(), r2 = random.uniform();
-      if (r1 + r2 > 1) {  // fold the unit square onto the triangle: uniform by area
-        r1 = 1 - r1;
-        r2 = 1 - r2;
-      }
-      candidates[k] = {a + (b - a) * r1 + (c - a) * r2, r1, r2, static_cast<std::uint32_t>(t)};
-      order[k] = {hash_combine(settings_.seed, kOrderStream, k), static_cast<std::uint32_t>(k)};
-    }
+    for (std::size_t k = offset[t]; k < offset[t + 1]; ++k)
+      order[k] = {hash_combine(settings_.seed, kOrderStream, k), static_cast<std::uint32_t>(k), static_cast<std::uint32_t>(t)};
   });
   std::sort(order.begin(), order.end());
+  // The k-th candidate's point: the (k - offset[t])-th pair of its triangle's uniforms.
+  const auto point_of = [&](const Candidate& c, double& r1, double& r2) {
+    const Triangle& tri = mesh.triangle(c.triangle);
+    const Vec3& a = mesh.position(tri[0]);
+    const Vec3& b = mesh.position(tri[1]);
+    const Vec3& v = mesh.position(tri[2]);
+    Random random(settings_.seed, kPointStream, c.triangle);
+    random.skip(2 * (c.index - offset[c.triangle]));
+    r1 = random.uniform();
+    r2 = random.uniform();
+    if (r1 + r2 > 1) {  // fold the unit square onto the triangle: uniform by area
+      r1 = 1 - r1;
+      r2 = 1 - r2;
+    }
+    return a + (b - a) * r1 + (v - a) * r2;
+  };
 
   // Dart throwing in key order against the samples accepted so far.
   const Vec3 pad(spacing_, spacing_, spacing_);
   PointGrid grid(mesh.bounds_min() - pad, mesh.bounds_max() + pad, spacing_);
   const double h2 = spacing_ * spacing_;
-  for (const auto& [key, k] : order) {
-    const Candidate& cand = candidates[k];
+  for (const Candidate& cand : order) {
+    double b1 = 0, b2 = 0;
+    const Vec3 position = point_of(cand, b1, b2);
     const Vec3& n = mesh.triangle_normal(cand.triangle);
     bool blocked = false;
-    grid.for_each_near(cand.position, spacing_, [&](std::uint32_t s) {
+    grid.for_each_near(position, spacing_, [&](std::uint32_t s) {
       if (blocked) return;
-      if (length_squared(positions_[s] - cand.position) < h2 &&
-          surface_samples_linked(cand.position, n, positions_[s], normals_[s], settings_))
+      if (length_squared(positions_[s] - position) < h2 &&
+          surface_samples_linked(position, n, positions_[s], normals_[s], settings_))
         blocked = true;
     });
     if (blocked) continue;
     const auto id = static_cast<std::uint32_t>(positions_.size());
-    positions_.push_back(cand.position);
+    positions_.push_back(position);
     normals_.push_back(n);
     triangles_.push_back(cand.triangle);
-    barycentric_.push_back({1 - cand.b1 - cand.b2, cand.b1, cand.b2});
-    grid.insert(id, cand.position);
+    barycentric_.push_back({1 - b1 - b2, b1, b2});
+    grid.insert(id, position);
   }
 }
 
