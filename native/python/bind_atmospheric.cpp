@@ -125,14 +125,16 @@ py::dict report_dict(const AtmosphericReport& r) {
 }
 
 // Each channel as a (height, width) array, row 0 = bottom (TexelImage, Blender's pixel order).
-py::dict maps_dict(const TexelImage& image) {
+// Each plane is freed once copied, so the copies take the planes' place instead of doubling them.
+py::dict maps_dict(TexelImage& image) {
   py::dict out;
   const auto h = static_cast<py::ssize_t>(image.height), w = static_cast<py::ssize_t>(image.width);
   for (std::size_t c = 0; c < image.channel_names.size(); ++c) {
     py::array_t<float> plane({h, w});
-    const std::vector<float>& values = image.channels[c];
+    std::vector<float>& values = image.channels[c];
     std::copy_n(values.begin(), std::min<std::size_t>(values.size(), static_cast<std::size_t>(h * w)),
                 plane.mutable_data());
+    std::vector<float>().swap(values);
     out[py::str(image.channel_names[c])] = plane;
   }
   return out;

@@ -1,14 +1,18 @@
 // corrode_bench_atmospheric: the atmospheric model (seed 001) on a UV-mapped torus of ~100k
 // triangles at 512^2, 1024^2 and 2048^2 texels: the texel surface (raster, areas, neighbours
 // across the seam) and the whole run, 10 years in C4, uniform and pitting, plus 1 year at 2048^2.
-// Cost per corroded texel shows that the walk grows with the rust, not with the map.
+// Cost per corroded texel shows that the walk grows with the rust, not with the map. Each run
+// prints a digest of everything it returns (maps, vertex values, report), so a change meant to
+// leave results as they are can be checked bit for bit, and the process's peak memory so far.
 //
 //   corrode_bench_atmospheric [--json build/bench_atmospheric.json] [--threads N]
 //                             [--resolutions 512,1024,2048|none]   (none: start-up only)
+#include <sys/resource.h>
 #include <tbb/global_control.h>
 #include <tbb/task_arena.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -61,7 +65,34 @@ struct Row {
   int resolution = 0;
   double seconds = 0, cpu = 0;
   std::size_t texels = 0, corroded = 0, steps = 0;
+  std::uint64_t digest = 0;  // of the run's maps, vertex values and report: changes show up here
+  double peak_mb = 0;        // the process's peak resident set so far (which stage raised it)
 };
+
+double peak_rss_mb() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_maxrss) / 1024.0;  // kilobytes on Linux
+}
+
+// FNV-1a over the bytes of everything a run returns, so a change that alters any output bit
+// (not only the timings) shows in the table.
+std::uint64_t digest_of(const AtmosphericResult& r) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  const auto add = [&](const void* data, std::size_t bytes) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < bytes; ++i) h = (h ^ p[i]) * 0x100000001b3ull;
+  };
+  for (const auto& plane : r.maps.channels) add(plane.data(), plane.size() * sizeof(float));
+  for (const auto& values : r.vertex_values) add(values.data(), values.size() * sizeof(float));
+  const AtmosphericReport& a = r.report;
+  for (const double x : {a.target_mass_g, a.lost_mass_g, a.area_m2, a.corroded_area_m2, a.hole_area_m2, a.max_loss_m,
+                         a.mean_loss_m})
+    add(&x, sizeof x);
+  for (const std::size_t x : {a.start_points, a.initial_start_points, a.holes, a.steps, a.texels, a.seam_links})
+    add(&x, sizeof x);
+  return h;
+}
 
 int run(int argc, char** argv) {
   std::string json = "build/bench_atmospheric.json";
@@ -92,14 +123,16 @@ int run(int argc, char** argv) {
                 for (std::size_t k = 0; k < torus.mesh.triangle_count(); ++k) a += torus.mesh.triangle_area(k);
                 return a;
               }());
-  std::printf("%-24s %6s %10s %10s %10s %8s %8s %12s\n", "stage", "res", "texels", "corroded", "steps", "wall s",
-              "cpu s", "us/corroded");
+  std::printf("%-24s %6s %10s %10s %10s %8s %8s %12s  %-16s %8s\n", "stage", "res", "texels", "corroded", "steps", "wall s",
+              "cpu s", "us/corroded", "digest", "peak MB");
   std::vector<Row> rows;
   Progress progress;
-  const auto print = [&](const Row& r) {
-    std::printf("%-24s %6d %10zu %10zu %10zu %8.3f %8.3f %12s\n", r.stage.c_str(), r.resolution, r.texels, r.corroded,
-                r.steps, r.seconds, r.cpu,
-                r.corroded ? std::to_string(1e6 * r.seconds / static_cast<double>(r.corroded)).substr(0, 7).c_str() : "");
+  const auto print = [&](Row r) {
+    r.peak_mb = peak_rss_mb();
+    std::printf("%-24s %6d %10zu %10zu %10zu %8.3f %8.3f %12s  %016llx %8.1f\n", r.stage.c_str(), r.resolution, r.texels,
+                r.corroded, r.steps, r.seconds, r.cpu,
+                r.corroded ? std::to_string(1e6 * r.seconds / static_cast<double>(r.corroded)).substr(0, 7).c_str() : "",
+                static_cast<unsigned long long>(r.digest), r.peak_mb);
     std::fflush(stdout);
     rows.push_back(r);
   };
@@ -127,6 +160,7 @@ int run(int argc, char** argv) {
       const AtmosphericResult result = simulate_atmospheric(torus.mesh, torus.uvs, {}, {}, s, progress);
       const Seconds t = watch.elapsed();
       r.seconds = t.wall, r.cpu = t.cpu, r.texels = result.report.texels, r.steps = result.report.steps;
+      r.digest = digest_of(result);
       r.corroded = static_cast<std::size_t>(std::llround(result.report.corroded_area_m2 / result.report.area_m2 *
                                                          static_cast<double>(result.report.texels)));
       print(r);
@@ -141,7 +175,7 @@ int run(int argc, char** argv) {
     const Row& r = rows[i];
     out << "    {\"stage\": \"" << r.stage << "\", \"resolution\": " << r.resolution << ", \"seconds\": " << r.seconds
         << ", \"cpu_seconds\": " << r.cpu << ", \"texels\": " << r.texels << ", \"corroded_texels\": " << r.corroded
-        << ", \"steps\": " << r.steps << "}" << (i + 1 < rows.size() ? "," : "") << "\n";
+        << ", \"steps\": " << r.steps << ", \"digest\": \"" << std::hex << r.digest << std::dec << "\"}" << (i + 1 < rows.size() ? "," : "") << "\n";
   }
   out << "  ]\n}\n";
   std::printf("\nwritten %s\n", json.c_str());

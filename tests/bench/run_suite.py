@@ -342,6 +342,7 @@ def report(args, rows, extra):
     for t in results:
         say(f"  {'PASS' if t['pass'] else 'FAIL'}  {t['target']}: {t['value']}")
     say(f"\n{sum(t['pass'] for t in results)} of {len(results)} targets pass")
+    os.makedirs(os.path.dirname(os.path.abspath(args.json)), exist_ok=True)
     with open(args.json, "w") as f:
         json.dump({"sizes": args.sizes, "cpus": os.cpu_count(), **extra, "rows": rows,
                    "scaling": scale, "targets": results}, f, indent=1)

@@ -9,8 +9,9 @@
 
 namespace corrode {
 
-// Bytes free for new allocations (MemAvailable of /proc/meminfo, else the free physical pages);
-// 0 when unknown.
+// Bytes free for new allocations: MemAvailable of /proc/meminfo (else the free physical pages),
+// no more than what the process's cgroup (v2 memory.max) has left, nor than the environment
+// variable CORRODE_MEMORY_LIMIT_MIB when it is set; 0 when unknown.
 std::size_t available_memory_bytes();
 
 // Throws InvalidInput "<request> needs about N MiB but only M MiB are available: <advice>" when
@@ -20,6 +21,8 @@ void check_memory_budget(std::size_t needed, const std::string& request, const s
 // Estimates, from the peaks measured by the benchmark suite (docs/performance.md) with headroom.
 inline constexpr std::size_t kFieldBytesPerVertex = 512;    // fields, tendencies, the seawater graph
 inline constexpr std::size_t kFieldBytesPerTriangle = 256;  // connectivity and Embree's BVH
-inline constexpr std::size_t kAtmosphericBytesPerTexel = 160;
+// The atmospheric run at 2048^2 peaks at about 71 B a texel over start-up (59 B once the 1 KB a
+// vertex of its 50k-vertex mesh is set apart): the maps (44 B) and what the walk left for them.
+inline constexpr std::size_t kAtmosphericBytesPerTexel = 80;
 
 }  // namespace corrode

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <string>
 
 #include "core/util/errors.h"
@@ -22,6 +23,22 @@ TEST(MemoryBudget, WhatFitsPassesWhatDoesNotIsRefusedWithSizesAndAdvice) {
     EXPECT_NE(message.find(std::to_string(available >> 20) + " MiB are available: ask for less"), std::string::npos)
         << message;
   }
+}
+
+TEST(MemoryBudget, TheEnvironmentLimitCapsWhatIsAvailableAndMalformedValuesAreIgnored) {
+  const std::size_t machine = available_memory_bytes();
+  ASSERT_GT(machine, std::size_t{64} << 20);
+  ASSERT_EQ(setenv("CORRODE_MEMORY_LIMIT_MIB", "64", 1), 0);
+  EXPECT_EQ(available_memory_bytes(), std::size_t{64} << 20);
+  EXPECT_THROW(check_memory_budget(std::size_t{65} << 20, "a 65 MiB request", "less"), InvalidInput);
+  for (const char* bad : {"", "0", "-5", "12abc", "lots"}) {
+    ASSERT_EQ(setenv("CORRODE_MEMORY_LIMIT_MIB", bad, 1), 0);
+    const std::size_t now = available_memory_bytes();
+    EXPECT_GT(now, std::size_t{64} << 20) << "'" << bad << "'";  // the machine's own figure, as if unset
+  }
+  ASSERT_EQ(setenv("CORRODE_MEMORY_LIMIT_MIB", "100000000", 1), 0);  // more than the machine: no effect
+  EXPECT_GT(available_memory_bytes(), std::size_t{64} << 20);
+  unsetenv("CORRODE_MEMORY_LIMIT_MIB");
 }
 
 }  // namespace

@@ -2,8 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <string>
 #include <utility>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 #include "core/atmospheric/simulation/rust_constituents.h"
 #include "core/atmospheric/starting/start_points.h"
@@ -64,7 +68,7 @@ AtmosphericResult simulate_atmospheric(const SurfaceMesh& mesh, std::span<const 
                       "an atmospheric run at " + std::to_string(s.resolution) + " x " + std::to_string(s.resolution) +
                           " texels",
                       "choose a lower resolution");
-  const TexelSurface surface(mesh, uvs, s.resolution, span(progress, 0.0, 0.15, "texels"));
+  TexelSurface surface(mesh, uvs, s.resolution, span(progress, 0.0, 0.15, "texels"));
 
   // External conditions (seed 001 sect. 3.1): galvanic contact first; a protected object does not
   // corrode, so nothing else is needed for it.
@@ -98,9 +102,15 @@ AtmosphericResult simulate_atmospheric(const SurfaceMesh& mesh, std::span<const 
   std::vector<double> weights = start_point_weights(mesh, factors);
   if (contact.is_protected) std::fill(weights.begin(), weights.end(), 0.0);  // the nobler metal: p_i = 0
   const StartPointSampler sampler(std::move(weights));
-  const WalkResult w = run_corrosion_walk(surface, sampler, s.law, walk, span(progress, 0.4, 0.95, "random walk"));
+  WalkResult w = run_corrosion_walk(surface, sampler, s.law, walk, span(progress, 0.4, 0.95, "random walk"));
+  // What only the walk needed goes before the maps come, and the maps come in two rounds, the
+  // walk's per-texel doubles freed in between, so the run's peak stays near that of the maps.
+  surface.release_walk_structures();
+  // Swapped with an empty one to free the storage (= {} would only clear it).
+  decltype(w.pit)().swap(w.pit);
 
-  // Per texel maps.
+  // Per texel maps: first what the loss and the age make (each texel in parallel, the sums over
+  // them in texel order so they come out the same on any thread count).
   Progress::Span out_span = span(progress, 0.95, 1.0, "maps");
   AtmosphericResult result;
   TexelImage& maps = result.maps;
@@ -108,31 +118,51 @@ AtmosphericResult simulate_atmospheric(const SurfaceMesh& mesh, std::span<const 
   maps.height = surface.height();
   maps.channel_names = kChannels;
   const std::size_t image_size = static_cast<std::size_t>(maps.width) * static_cast<std::size_t>(maps.height);
-  maps.channels.assign(kChannelCount, std::vector<float>(image_size, 0.f));
-  double corroded_area = 0, hole_area = 0, loss_sum = 0, max_loss = 0;
-  for (std::size_t k = 0; k < surface.count(); ++k) {
-    const std::size_t i = surface.image_index(k);
-    maps.channels[kCoverage][i] = 1.f;
-    maps.channels[kRoughness][i] = static_cast<float>(s.metal_roughness);
+  const std::size_t count = surface.count();
+  maps.channels.resize(kChannelCount);
+  const auto allocate = [&](std::initializer_list<int> channels) {
+    for (const int c : channels) maps.channels[static_cast<std::size_t>(c)].assign(image_size, 0.f);
+  };
+  const auto each_texel = [&](const auto& f) {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 4096), [&](const tbb::blocked_range<std::size_t>& range) {
+      for (std::size_t k = range.begin(); k != range.end(); ++k) f(k, surface.image_index(k));
+    });
+  };
+  allocate({kLoss, kOxide0, kOxide0 + 1, kOxide0 + 2, kOxide0 + 3, kOxide0 + 4, kAge});
+  each_texel([&](std::size_t k, std::size_t i) {
     maps.channels[kAge][i] = -1.f;
-    if (w.state[k] == TexelState::Clean) continue;
+    if (w.state[k] == TexelState::Clean) return;
     const double age = std::max(0.0, s.years - w.corroded_years[k]);
     const double depth_share = w.loss[k] / s.thickness;
-    const std::uint64_t key = hash_combine(s.seed, 0x0c1e, k);
-    const auto oxide = rust_constituents(age, depth_share, key);
-    Random jitter(key, 0x0c1f);
+    const auto oxide = rust_constituents(age, depth_share, hash_combine(s.seed, 0x0c1e, k));
     maps.channels[kLoss][i] = static_cast<float>(w.loss[k]);
-    maps.channels[kHole][i] = w.state[k] == TexelState::Hole ? 1.f : 0.f;
     for (std::size_t c = 0; c < oxide.size(); ++c) maps.channels[kOxide0 + c][i] = oxide[c];
+    maps.channels[kAge][i] = static_cast<float>(age);
+  });
+  double corroded_area = 0, hole_area = 0, loss_sum = 0, max_loss = 0;
+  for (std::size_t k = 0; k < count; ++k) {
+    if (w.state[k] == TexelState::Clean) continue;
+    const double area = surface.area(k);
+    corroded_area += area;
+    if (w.state[k] == TexelState::Hole) hole_area += area;
+    loss_sum += w.loss[k] * area;
+    max_loss = std::max(max_loss, w.loss[k]);
+  }
+  // Swapped with an empty one to free the storage (= {} would only clear it).
+  decltype(w.loss)().swap(w.loss);
+  decltype(w.corroded_years)().swap(w.corroded_years);
+  // Then what the state alone makes.
+  allocate({kHole, kPorosity, kRoughness, kCoverage});
+  each_texel([&](std::size_t k, std::size_t i) {
+    maps.channels[kCoverage][i] = 1.f;
+    maps.channels[kRoughness][i] = static_cast<float>(s.metal_roughness);
+    if (w.state[k] == TexelState::Clean) return;
+    Random jitter(hash_combine(s.seed, 0x0c1e, k), 0x0c1f);
+    maps.channels[kHole][i] = w.state[k] == TexelState::Hole ? 1.f : 0.f;
     maps.channels[kPorosity][i] = static_cast<float>(std::clamp(s.porosity * (0.9 + 0.2 * jitter.uniform()), 0.0, 1.0));
     maps.channels[kRoughness][i] = static_cast<float>(
         std::min(1.0, s.metal_roughness * s.roughness_factor * (0.85 + 0.3 * jitter.uniform())));
-    maps.channels[kAge][i] = static_cast<float>(age);
-    corroded_area += surface.area(k);
-    if (w.state[k] == TexelState::Hole) hole_area += surface.area(k);
-    loss_sum += w.loss[k] * surface.area(k);
-    max_loss = std::max(max_loss, w.loss[k]);
-  }
+  });
   out_span.report(0.5);
 
   // Per vertex: each texel splats onto its triangle's corners by its barycentric weight x area.

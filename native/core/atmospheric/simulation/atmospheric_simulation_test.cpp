@@ -4,6 +4,7 @@
 #include <tbb/global_control.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cmath>
 #include <string>
 
@@ -140,17 +141,19 @@ void expect_sane(const uv_test::UvMesh& m, const AtmosphericSettings& s, const A
 // Inputs found by fuzzing (tests/fuzz/fuzz_atmospheric.cpp): small meshes with repeated
 // corners, overlapping and folded UV islands.
 TEST(AtmosphericSimulation, AMapLargerThanTheMemoryIsRefusedBeforeAllocating) {
+  // A machine (or a farm job's share of one) with 512 MiB left: a 4096^2 map needs more.
   const auto m = uv_test::uv_plane(1.0, 2);
   AtmosphericSettings s;
-  s.resolution = 16384;
-  const std::size_t needed = std::size_t{16384} * 16384 * kAtmosphericBytesPerTexel;  // ~40 GiB
-  if (available_memory_bytes() > needed) GTEST_SKIP() << "this machine could hold a 16384^2 run";
+  s.resolution = 4096;
+  ASSERT_EQ(setenv("CORRODE_MEMORY_LIMIT_MIB", "512", 1), 0);
   try {
     run(m, s);
-    FAIL() << "a 16384^2 run was accepted";
+    ADD_FAILURE() << "a 4096^2 run was accepted with 512 MiB";
   } catch (const InvalidInput& e) {
-    EXPECT_NE(std::string(e.what()).find("16384 x 16384 texels needs about"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("4096 x 4096 texels needs about"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("only 512 MiB are available"), std::string::npos) << e.what();
   }
+  unsetenv("CORRODE_MEMORY_LIMIT_MIB");
 }
 
 TEST(AtmosphericSimulation, CrowdedSeamsDoNotLeaveTheWalkWithoutAClearTexel) {

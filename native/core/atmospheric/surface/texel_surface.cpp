@@ -16,8 +16,6 @@ namespace corrode {
 
 namespace {
 
-// A texel has at most 8 UV neighbours; seams add a few (a texel can face two across a corner).
-constexpr std::size_t kMaxNeighbours = 24;
 constexpr float kMaxUv = 1e4f;  // largest |u| or |v| accepted
 
 bool share_vertex(const Triangle& a, const Triangle& b) {
@@ -62,42 +60,58 @@ TexelSurface::TexelSurface(const SurfaceMesh& mesh, std::span<const float> uvs, 
 void TexelSurface::build_texels(const SurfaceMesh& mesh) {
   const std::size_t image_size = coverage_.triangle.size();
   const std::size_t m = mesh.triangle_count();
-  texel_of_image_.assign(image_size, -1);
-  std::vector<std::size_t> per_triangle(m + 1, 0);
-  for (std::size_t i = 0; i < image_size; ++i) {
+  // Texels in image order: a block's count, their running sum, then each block numbers its own,
+  // in parallel (each page of the index arrays first touched by the thread that fills it).
+  const auto is_texel = [&](std::size_t i) {
     const std::int32_t t = coverage_.triangle[i];
-    if (t < 0 || mesh.is_degenerate(static_cast<std::size_t>(t))) continue;  // zero-area metal holds no mass
-    texel_of_image_[i] = static_cast<std::int64_t>(image_index_.size());
-    image_index_.push_back(i);
-    ++per_triangle[static_cast<std::size_t>(t) + 1];
-  }
-  // Texels grouped by triangle (counting sort keeps image order inside each triangle).
-  triangle_texel_start_.assign(m + 1, 0);
-  for (std::size_t t = 0; t < m; ++t) triangle_texel_start_[t + 1] = triangle_texel_start_[t] + per_triangle[t + 1];
-  triangle_texel_index_.resize(image_index_.size());
-  std::vector<std::size_t> fill(triangle_texel_start_.begin(), triangle_texel_start_.end() - 1);
-  for (std::size_t k = 0; k < image_index_.size(); ++k)
-    triangle_texel_index_[fill[triangle(k)]++] = static_cast<std::uint32_t>(k);
+    return t >= 0 && !mesh.is_degenerate(static_cast<std::size_t>(t));  // zero-area metal holds no mass
+  };
+  constexpr std::size_t kBlock = 1 << 16;
+  const std::size_t blocks = (image_size + kBlock - 1) / kBlock;
+  std::vector<std::size_t> block_start(blocks + 1, 0);
+  tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
+    std::size_t count = 0;
+    for (std::size_t i = b * kBlock; i < std::min(image_size, (b + 1) * kBlock); ++i) count += is_texel(i);
+    block_start[b + 1] = count;
+  });
+  for (std::size_t b = 0; b < blocks; ++b) block_start[b + 1] += block_start[b];
+  texel_of_image_.resize(image_size);
+  image_index_.resize(block_start[blocks]);
+  tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
+    std::size_t k = block_start[b];
+    for (std::size_t i = b * kBlock; i < std::min(image_size, (b + 1) * kBlock); ++i) {
+      if (!is_texel(i)) {
+        texel_of_image_[i] = -1;
+        continue;
+      }
+      texel_of_image_[i] = static_cast<std::int32_t>(k);
+      image_index_[k++] = static_cast<std::uint32_t>(i);
+    }
+  });
+  const std::size_t n = count();
+  texel_count_.assign(m, 0);
+  for (std::size_t k = 0; k < n; ++k) ++texel_count_[triangle(k)];
 
   // Each covered triangle's true area is shared evenly by its texels, so the texel areas add up
   // exactly to the metal the map stands for and the mass balance of ATMOSPHERIC-WALK.md holds.
-  area_.assign(image_index_.size(), 0.0);
+  texel_share_.assign(m, 0.0);
+  holds_adopter_.assign(m, 0);
+  adopter_areas_.clear();
   total_area_ = 0;
   uncovered_area_ = 0;
   for (std::size_t t = 0; t < m; ++t) {
-    const auto texels = texels_of_triangle(t);
-    if (texels.empty()) continue;
-    const double share = mesh.triangle_area(t) / static_cast<double>(texels.size());
-    for (std::uint32_t k : texels) area_[k] = share;
+    if (texel_count_[t] == 0) continue;
+    texel_share_[t] = mesh.triangle_area(t) / static_cast<double>(texel_count_[t]);
     total_area_ += mesh.triangle_area(t);
   }
   // Triangles smaller than a texel hold no texel centre. Their metal is still there: each is
   // adopted by the nearest texel of a triangle sharing one of its corners (else the nearest texel
   // around it in UV), which carries its area, so fine meshes lose no mass to the map.
   adopted_.assign(m, -1);
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> adoptions;  // (texel, triangle it adopts)
   const int w = coverage_.width, h = coverage_.height;
   for (std::size_t t = 0; t < m; ++t) {
-    if (!texels_of_triangle(t).empty() || mesh.is_degenerate(t)) continue;
+    if (texel_count_[t] != 0 || mesh.is_degenerate(t)) continue;
     const float* c = &uvs_[t * 6];
     const double px = (c[0] + c[2] + c[4]) / 3.0, py = (c[1] + c[3] + c[5]) / 3.0;
     // Clamped before the cast: a UV far outside the square must not overflow an int.
@@ -119,8 +133,17 @@ void TexelSurface::build_texels(const SurfaceMesh& mesh) {
       continue;
     }
     adopted_[t] = best;
-    area_[static_cast<std::size_t>(best)] += mesh.triangle_area(t);
+    adoptions.emplace_back(static_cast<std::uint32_t>(best), static_cast<std::uint32_t>(t));
     total_area_ += mesh.triangle_area(t);
+  }
+  // An adopting texel's area: its share, then the areas it adopted in triangle order.
+  std::stable_sort(adoptions.begin(), adoptions.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [k, t] : adoptions) {
+    if (adopter_areas_.empty() || adopter_areas_.back().first != k) {
+      adopter_areas_.emplace_back(k, texel_share_[triangle(k)]);
+      holds_adopter_[triangle(k)] = 1;
+    }
+    adopter_areas_.back().second += mesh.triangle_area(t);
   }
 
   // Overlapping islands: count texel centres that a second triangle's UVs also contain.
@@ -169,18 +192,25 @@ std::int64_t TexelSurface::nearest_texel_on(std::uint32_t t, double px, double p
 std::int64_t TexelSurface::texel_near(std::size_t t, double b0, double b1, double b2) const {
   const float* c = &uvs_[t * 6];
   const double px = b0 * c[0] + b1 * c[2] + b2 * c[4], py = b0 * c[1] + b1 * c[3] + b2 * c[5];
-  if (texels_of_triangle(t).empty()) return adopted_[t];
+  if (texel_count_[t] == 0) return adopted_[t];
   const std::int64_t near = nearest_texel_on(static_cast<std::uint32_t>(t), px, py);
   if (near >= 0) return near;
-  // A point far from its triangle's texel centres (a long thin triangle): the nearest of them.
+  // A point far from its triangle's texel centres (a long thin triangle): the nearest of them,
+  // searched in image order over the triangle's UV box (a texel beyond the box by a rounding
+  // is still inside it grown by one).
+  const int w = coverage_.width, h = coverage_.height;
+  const auto clamped = [](double value, int size) { return static_cast<int>(std::clamp(value, 0.0, size - 1.0)); };
+  const int x0 = clamped(std::floor(std::min({c[0], c[2], c[4]})) - 1, w), x1 = clamped(std::ceil(std::max({c[0], c[2], c[4]})) + 1, w);
+  const int y0 = clamped(std::floor(std::min({c[1], c[3], c[5]})) - 1, h), y1 = clamped(std::ceil(std::max({c[1], c[3], c[5]})) + 1, h);
   std::int64_t best = -1;
   double best_d = std::numeric_limits<double>::infinity();
-  for (std::uint32_t k : texels_of_triangle(t)) {
-    const std::size_t i = image_index_[k];
-    const double x = static_cast<double>(i % coverage_.width) + 0.5, y = static_cast<double>(i / coverage_.width) + 0.5;
-    const double d = (x - px) * (x - px) + (y - py) * (y - py);
-    if (d < best_d) best_d = d, best = k;
-  }
+  for (int y = y0; y <= y1; ++y)
+    for (int x = x0; x <= x1; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y) * w + x;
+      if (coverage_.triangle[i] != static_cast<std::int32_t>(t) || texel_of_image_[i] < 0) continue;
+      const double d = (x + 0.5 - px) * (x + 0.5 - px) + (y + 0.5 - py) * (y + 0.5 - py);
+      if (d < best_d) best_d = d, best = texel_of_image_[i];
+    }
   return best;
 }
 
@@ -243,76 +273,107 @@ void TexelSurface::build_neighbours(const SurfaceMesh& mesh, std::span<const flo
   std::sort(seam.begin(), seam.end());
   seam.erase(std::unique(seam.begin(), seam.end()), seam.end());
 
-  // Compressed rows: the UV 8-neighbourhood filtered to the metal, then the seam links. Two
-  // parallel passes over the texels (sizes, then contents), each row a pure function of the
-  // texel, so the rows are the same on any number of threads.
-  const auto build_row = [&](std::size_t k, std::uint32_t* row) {
-    std::size_t count = 0;
-    const std::size_t i = image_index_[k];
-    const int x = static_cast<int>(i % w), y = static_cast<int>(i / w);
-    const std::uint32_t t = triangle(k);
-    const Triangle& tri = mesh.triangle(t);
-    const Vec3 pk = texel_point(mesh, t, barycentric(k));
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx) {
-        if ((dx == 0 && dy == 0) || x + dx < 0 || y + dy < 0 || x + dx >= w || y + dy >= h) continue;
-        const std::int64_t j = texel_of_image_[static_cast<std::size_t>(y + dy) * w + (x + dx)];
-        if (j < 0) continue;
-        const std::uint32_t tj = triangle(static_cast<std::size_t>(j));
-        bool adjacent = tj == t || share_vertex(tri, mesh.triangle(tj));
-        if (!adjacent) {
-          // Triangles finer than a texel: neighbours in UV that are also neighbours on the metal.
-          const double reach = 2.0 * std::sqrt(std::max(area_[k], area_[static_cast<std::size_t>(j)]));
-          adjacent = length(texel_point(mesh, tj, barycentric(static_cast<std::size_t>(j))) - pk) <= reach;
+  // The UV 8-neighbourhood filtered to the metal, one bit per direction; each texel's bits a
+  // pure function of the texel, so they are the same on any number of threads. These links go
+  // both ways: the test below is symmetric in the two texels.
+  for (int b = 0, dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx)
+      if (dx != 0 || dy != 0) grid_offset_[static_cast<std::size_t>(b++)] = static_cast<std::int64_t>(dy) * w + dx;
+  links_.resize(n);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const tbb::blocked_range<std::size_t>& range) {
+    for (std::size_t k = range.begin(); k != range.end(); ++k) {
+      std::uint16_t bits = 0;
+      const std::size_t i = image_index_[k];
+      const int x = static_cast<int>(i % w), y = static_cast<int>(i / w);
+      const std::uint32_t t = triangle(k);
+      const Triangle& tri = mesh.triangle(t);
+      const Vec3 pk = texel_point(mesh, t, barycentric(k));
+      const double area_k = area(k);
+      for (int b = 0, dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          if (dx == 0 && dy == 0) continue;
+          const int bit = b++;
+          if (x + dx < 0 || y + dy < 0 || x + dx >= w || y + dy >= h) continue;
+          const std::int64_t j = texel_of_image_[static_cast<std::size_t>(y + dy) * w + (x + dx)];
+          if (j < 0) continue;
+          const std::uint32_t tj = triangle(static_cast<std::size_t>(j));
+          bool adjacent = tj == t || share_vertex(tri, mesh.triangle(tj));
+          if (!adjacent) {
+            // Triangles finer than a texel: neighbours in UV that are also neighbours on the metal.
+            const double reach = 2.0 * std::sqrt(std::max(area_k, area(static_cast<std::size_t>(j))));
+            adjacent = length(texel_point(mesh, tj, barycentric(static_cast<std::size_t>(j))) - pk) <= reach;
+          }
+          if (adjacent) bits = static_cast<std::uint16_t>(bits | (1u << bit));
         }
-        if (adjacent) row[count++] = static_cast<std::uint32_t>(j);
-      }
-    const std::size_t uv_count = count;
-    auto it = std::lower_bound(seam.begin(), seam.end(), std::pair<std::uint32_t, std::uint32_t>(static_cast<std::uint32_t>(k), 0));
-    for (; it != seam.end() && it->first == k && count < kMaxNeighbours; ++it)
-      if (std::find(row, row + uv_count, it->second) == row + uv_count) row[count++] = it->second;
-    return count;
-  };
-  std::vector<std::uint32_t> sizes(n);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const tbb::blocked_range<std::size_t>& range) {
-    std::uint32_t row[kMaxNeighbours];
-    for (std::size_t k = range.begin(); k != range.end(); ++k) sizes[k] = static_cast<std::uint32_t>(build_row(k, row));
-  });
-  neighbour_start_.assign(n + 1, 0);
-  for (std::size_t k = 0; k < n; ++k) neighbour_start_[k + 1] = neighbour_start_[k] + sizes[k];
-  neighbour_index_.resize(neighbour_start_[n]);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const tbb::blocked_range<std::size_t>& range) {
-    for (std::size_t k = range.begin(); k != range.end(); ++k) build_row(k, neighbour_index_.data() + neighbour_start_[k]);
-  });
-  // Every link both ways: the walk keeps a texel's count of clean neighbours by the rows of the
-  // texels around it, so a one-sided link (a row full before all its seam links fit) would leave
-  // a texel on the frontier with no clean neighbour to spread to. One-sided links are dropped.
-  {
-    const auto links = [&](std::uint32_t from, std::uint32_t to) {
-      const auto row = neighbours(from);
-      return std::find(row.begin(), row.end(), to) != row.end();
-    };
-    std::vector<std::size_t> start(n + 1, 0);
-    std::vector<std::uint32_t> index;
-    index.reserve(neighbour_index_.size());
-    for (std::size_t k = 0; k < n; ++k) {
-      for (const std::uint32_t j : neighbours(k))
-        if (links(j, static_cast<std::uint32_t>(k))) index.push_back(j);
-      start[k + 1] = index.size();
+      links_[k] = bits;
     }
-    neighbour_start_.swap(start);
-    neighbour_index_.swap(index);
+  });
+
+  // Across seams: a texel's links after its UV ones, by texel index, not repeating a UV link,
+  // while its row has room (kMaxNeighbours). The walk keeps a texel's count of clean neighbours
+  // by the rows of the texels around it, so a one-sided link (a row full before all its seam
+  // links fit) would leave a texel on the frontier with no clean neighbour to spread to:
+  // one-sided links are dropped.
+  std::vector<std::uint32_t> offered_texels, offered_start{0}, offered;  // the rows before that
+  for (std::size_t e = 0; e < seam.size();) {
+    const std::uint32_t k = seam[e].first;
+    const NeighbourList grid = neighbours(k);
+    std::size_t row = grid.size();
+    for (; e < seam.size() && seam[e].first == k; ++e) {
+      const std::uint32_t j = seam[e].second;
+      if (row < kMaxNeighbours && std::find(grid.begin(), grid.end(), j) == grid.end()) offered.push_back(j), ++row;
+    }
+    offered_texels.push_back(k);
+    offered_start.push_back(static_cast<std::uint32_t>(offered.size()));
   }
-  // Links across seams that UV neighbourhoods did not already hold, each pair once.
+  const auto offers = [&](std::uint32_t from, std::uint32_t to) {
+    const auto it = std::lower_bound(offered_texels.begin(), offered_texels.end(), from);
+    if (it == offered_texels.end() || *it != from) return false;
+    const std::size_t r = static_cast<std::size_t>(it - offered_texels.begin());
+    return std::binary_search(offered.begin() + offered_start[r], offered.begin() + offered_start[r + 1], to);
+  };
+  seam_texels_.clear();
+  seam_start_.assign(1, 0);
+  seam_index_.clear();
   seam_links_ = 0;
-  for (std::size_t k = 0; k < n; ++k)
-    for (std::size_t e = neighbour_start_[k]; e < neighbour_start_[k + 1]; ++e) {
-      const std::uint32_t j = neighbour_index_[e];
-      if (j <= k) continue;
+  for (std::size_t r = 0; r < offered_texels.size(); ++r) {
+    const std::uint32_t k = offered_texels[r];
+    const std::size_t before = seam_index_.size();
+    for (std::size_t e = offered_start[r]; e < offered_start[r + 1]; ++e) {
+      const std::uint32_t j = offered[e];
+      if (!offers(j, k)) continue;
+      seam_index_.push_back(j);
+      // Links across seams that UV neighbourhoods did not already hold, each pair once.
       const std::size_t i = image_index_[k], ij = image_index_[j];
       const long dx = static_cast<long>(i % w) - static_cast<long>(ij % w), dy = static_cast<long>(i / w) - static_cast<long>(ij / w);
-      if (std::labs(dx) > 1 || std::labs(dy) > 1) ++seam_links_;
+      if (j > k && (std::labs(dx) > 1 || std::labs(dy) > 1)) ++seam_links_;
     }
+    if (seam_index_.size() == before) continue;
+    seam_texels_.push_back(k);
+    seam_start_.push_back(static_cast<std::uint32_t>(seam_index_.size()));
+    links_[k] = static_cast<std::uint16_t>(links_[k] | kSeamBit);
+  }
+}
+
+double TexelSurface::adopter_area(std::size_t texel, std::uint32_t t) const {
+  const auto it = std::lower_bound(adopter_areas_.begin(), adopter_areas_.end(), texel,
+                                   [](const auto& entry, std::size_t k) { return entry.first < k; });
+  return it != adopter_areas_.end() && it->first == texel ? it->second : texel_share_[t];
+}
+
+std::span<const std::uint32_t> TexelSurface::seam_neighbours(std::size_t texel) const {
+  const auto it = std::lower_bound(seam_texels_.begin(), seam_texels_.end(), texel);
+  const std::size_t r = static_cast<std::size_t>(it - seam_texels_.begin());
+  return {seam_index_.data() + seam_start_[r], seam_index_.data() + seam_start_[r + 1]};
+}
+
+void TexelSurface::release_walk_structures() {
+  // Swapped with an empty one to free the storage (= {} would only clear it).
+  decltype(links_)().swap(links_);
+  decltype(texel_of_image_)().swap(texel_of_image_);
+  decltype(seam_texels_)().swap(seam_texels_);
+  decltype(seam_start_)().swap(seam_start_);
+  decltype(seam_index_)().swap(seam_index_);
 }
 
 }  // namespace corrode

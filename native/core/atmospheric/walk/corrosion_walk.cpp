@@ -7,6 +7,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "core/atmospheric/walk/texel_lists.h"
 #include "core/util/errors.h"
 #include "core/util/random.h"
 
@@ -33,9 +34,9 @@ void validate(const WalkSettings& s) {
 // Random streams of the walk (one Random each, drawn in a fixed order).
 enum Stream : std::uint64_t { kWalkStream = 0xa7b1, kStartStream = 0xa7b2, kSweepStream = 0xa7b3 };
 
-// A Poisson count of mean lambda (Knuth's product of uniforms; lambda is at most 1 here).
-int poisson(double lambda, Random& random) {
-  const double limit = std::exp(-lambda);
+// A Poisson count of mean lambda (Knuth's product of uniforms; lambda is at most 1 here), given
+// limit = exp(-lambda).
+int poisson(double limit, Random& random) {
   int k = 0;
   for (double p = random.uniform(); p > limit; p *= random.uniform()) ++k;
   return k;
@@ -45,11 +46,18 @@ class Walk {
  public:
   Walk(const TexelSurface& surface, const StartPointSampler& sampler, const CorrosionLaw& law, const WalkSettings& s)
       : surface_(surface), sampler_(sampler), law_(law), s_(s), walk_random_(s.seed, kWalkStream),
-        start_random_(s.seed, kStartStream) {
+        start_random_(s.seed, kStartStream), lists_(surface.count()) {
     const std::size_t n = surface.count();
     cell_.resize(n);
-    r_.corroded_years.assign(n, -1.0);
-    for (std::size_t i = 0; i < n; ++i) cell_[i].clean = static_cast<std::uint8_t>(surface.neighbours(i).size());
+    area_.resize(n);
+    r_.corroded_years.resize(n);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const tbb::blocked_range<std::size_t>& range) {
+      for (std::size_t i = range.begin(); i != range.end(); ++i) {
+        cell_[i] = Cell{0.0, 0, static_cast<std::uint8_t>(surface.neighbour_count(i)), TexelState::Clean, kNoList, 0};
+        area_[i] = surface.area(i);
+        r_.corroded_years[i] = -1.0;
+      }
+    });
     clean_remaining_ = n;
     area_g_ = surface.total_area() * s.galvanic_factor;
     r_.target_mass_g = law.mass_per_area(s.years) * area_g_;
@@ -68,21 +76,21 @@ class Walk {
     while (!done()) {
       bool progressed = false, swept = false;
       // Once the interior is large, deepening goes in sweeps (see sweep()); each spread owes one.
-      const bool batched = sweeping_ && interior_.size() >= kSweepPool;
-      if (batched && frontier_.size() >= kSweepPool) {
+      const bool batched = sweeping_ && interior_size() >= kSweepPool;
+      if (batched && frontier_size() >= kSweepPool) {
         spread_batch();
         progressed = true;
-        if (owed_ >= interior_.size() / 4 && !done()) {
-          swept = sweeping_ = sweep(static_cast<double>(owed_) / static_cast<double>(interior_.size()));
+        if (owed_ >= interior_size() / 4 && !done()) {
+          swept = sweeping_ = sweep(static_cast<double>(owed_) / static_cast<double>(interior_size()));
           owed_ = 0;
         }
-      } else if (!frontier_.empty()) {
-        spread(frontier_[walk_random_.below(frontier_.size())]);
+      } else if (frontier_size() > 0) {
+        spread(lists_.at(TexelLists::kFrontier, walk_random_.below(frontier_size())));
         progressed = true;
         if (!batched) {
           deepen_one();
-        } else if (++owed_ >= interior_.size() / 4 && !done()) {
-          swept = sweeping_ = sweep(static_cast<double>(owed_) / static_cast<double>(interior_.size()));
+        } else if (++owed_ >= interior_size() / 4 && !done()) {
+          swept = sweeping_ = sweep(static_cast<double>(owed_) / static_cast<double>(interior_size()));
           owed_ = 0;
         }
       } else if (clean_remaining_ > 0 && add_start_points(1, true) > 0) {
@@ -125,17 +133,32 @@ class Walk {
   static constexpr std::uint8_t kNoList = 0, kFrontier = 1, kInterior = 2;
   static constexpr std::size_t kSweepPool = 65536;  // interior size from which deepening goes in sweeps
 
-  // The texels' state into the result's arrays.
+  std::size_t frontier_size() const { return lists_.size(TexelLists::kFrontier); }
+  std::size_t interior_size() const { return lists_.size(TexelLists::kInterior); }
+  static TexelLists::Which which_list(std::uint8_t list) {
+    return list == kFrontier ? TexelLists::kFrontier : TexelLists::kInterior;
+  }
+
+  // The texels' state into the result's arrays, the walk's own buffers given back first so the
+  // result takes their place rather than adding to them.
   void finish() {
+    lists_.release();
+    // Swapped with an empty one to free the storage (= {} would only clear it).
+    decltype(area_)().swap(area_);
+    decltype(batch_)().swap(batch_);
     const std::size_t n = cell_.size();
     r_.loss.resize(n);
     r_.state.resize(n);
     r_.pit.resize(n);
-    for (std::size_t k = 0; k < n; ++k) {
-      r_.loss[k] = cell_[k].loss;
-      r_.state[k] = cell_[k].state;
-      r_.pit[k] = cell_[k].pit;
-    }
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const tbb::blocked_range<std::size_t>& range) {
+      for (std::size_t k = range.begin(); k != range.end(); ++k) {
+        r_.loss[k] = cell_[k].loss;
+        r_.state[k] = cell_[k].state;
+        r_.pit[k] = cell_[k].pit;
+      }
+    });
+    // Swapped with an empty one to free the storage (= {} would only clear it).
+    decltype(cell_)().swap(cell_);
   }
 
   bool done() const { return r_.lost_mass_g >= r_.target_mass_g; }
@@ -164,32 +187,40 @@ class Walk {
   // once it has reached everything, in sweeps of lambda 1. A sweep that would pass the target
   // is retried smaller; once too small to pay off, it returns false and the step-by-step walk
   // lands on the target exactly.
+  //
+  // The gains are not kept: a sweep first adds up the mass it would remove, and only once that
+  // fits under the target draws the same counts again (the streams are counter-based) to apply
+  // them, so no per-texel buffer of gains is needed.
   bool sweep(double wanted_lambda) {
     constexpr double kMinimumVisits = 16384;
     constexpr std::size_t kBlock = 16384;
-    const std::size_t n = surface_.count(), pool = interior_.size(), blocks = (n + kBlock - 1) / kBlock;
-    sweep_gain_.resize(n);
+    const std::size_t n = surface_.count(), pool = interior_size(), blocks = (n + kBlock - 1) / kBlock;
     std::vector<double> block_mass(blocks);
     std::vector<std::size_t> block_visits(blocks);
+    // Texel k's loss after its visits of this sweep (its count of visits in `count`).
+    const auto swept_loss = [&](std::size_t k, std::uint64_t stream, double limit, int& count) {
+      Random random(s_.seed, stream, k);
+      count = poisson(limit, random);
+      const double pitting = cell_[k].pit ? s_.pitting_factor : 1.0;
+      double loss = cell_[k].loss;
+      for (int v = 0; v < count && loss < s_.thickness; ++v)
+        loss = std::min(s_.thickness, loss + delta_at(loss, pitting, random.uniform()));
+      return loss;
+    };
     double lambda = wanted_lambda;
     for (int attempt = 0; attempt < 16; ++attempt) {
       if (lambda * static_cast<double>(pool) < kMinimumVisits) return false;
       const std::uint64_t stream = kSweepStream + (++sweeps_ << 8);
+      const double limit = std::exp(-lambda);
       tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks), [&](const tbb::blocked_range<std::size_t>& range) {
         for (std::size_t b = range.begin(); b != range.end(); ++b) {
           double mass = 0;
           std::size_t visits = 0;
           for (std::size_t k = b * kBlock; k < std::min(n, (b + 1) * kBlock); ++k) {
-            sweep_gain_[k] = 0;
             if (cell_[k].list != kInterior) continue;
-            Random random(s_.seed, stream, k);
-            const int count = poisson(lambda, random);
-            const double pitting = cell_[k].pit ? s_.pitting_factor : 1.0;
-            double loss = cell_[k].loss;
-            for (int v = 0; v < count && loss < s_.thickness; ++v)
-              loss = std::min(s_.thickness, loss + delta_at(loss, pitting, random.uniform()));
-            sweep_gain_[k] = loss - cell_[k].loss;
-            mass += sweep_gain_[k] * surface_.area(k) * kIronDensity;
+            int count = 0;
+            const double gain = swept_loss(k, stream, limit, count) - cell_[k].loss;
+            mass += gain * area_[k] * kIronDensity;
             visits += static_cast<std::size_t>(count);
           }
           block_mass[b] = mass;
@@ -203,11 +234,18 @@ class Walk {
         lambda *= 0.5 * (r_.target_mass_g - r_.lost_mass_g) / mass;
         continue;
       }
-      for (std::size_t k = 0; k < n; ++k) {
-        if (sweep_gain_[k] <= 0) continue;
-        cell_[k].loss += sweep_gain_[k];
-        if (cell_[k].loss >= s_.thickness * (1 - 1e-12)) make_hole(static_cast<std::uint32_t>(k));
-      }
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, kBlock), [&](const tbb::blocked_range<std::size_t>& range) {
+        for (std::size_t k = range.begin(); k != range.end(); ++k) {
+          if (cell_[k].list != kInterior) continue;
+          int count = 0;
+          const double gain = swept_loss(k, stream, limit, count) - cell_[k].loss;
+          if (gain > 0) cell_[k].loss += gain;
+        }
+      });
+      // Holes in texel order (each changes the interior list): an interior texel was below the
+      // thickness before the sweep, so one at it now went through in this sweep.
+      for (std::size_t k = 0; k < n; ++k)
+        if (cell_[k].list == kInterior && cell_[k].loss >= s_.thickness * (1 - 1e-12)) make_hole(static_cast<std::uint32_t>(k));
       r_.lost_mass_g += mass;
       r_.steps += visits;
       return true;
@@ -220,8 +258,8 @@ class Walk {
   // than the caches). A pick that has meanwhile lost its last clean neighbour is skipped; texels
   // rusted in the batch spread from the next one. Each spread owes one deepening (see sweep()).
   void spread_batch() {
-    batch_.resize(frontier_.size() / 8);
-    for (std::uint32_t& texel : batch_) texel = frontier_[walk_random_.below(frontier_.size())];
+    batch_.resize(frontier_size() / 8);
+    for (std::uint32_t& texel : batch_) texel = lists_.at(TexelLists::kFrontier, walk_random_.below(frontier_size()));
     std::sort(batch_.begin(), batch_.end());
     for (std::uint32_t texel : batch_) {
       if (done()) break;
@@ -237,8 +275,8 @@ class Walk {
   // pitting factor deeper: the deepest pits stand at about that factor times the mean loss, the
   // paper's definition of the pitting factor.
   bool deepen_one() {
-    if (done() || interior_.empty()) return false;
-    const std::uint32_t p = interior_[walk_random_.below(interior_.size())];
+    if (done() || interior_size() == 0) return false;
+    const std::uint32_t p = lists_.at(TexelLists::kInterior, walk_random_.below(interior_size()));
     deepen(p, cell_[p].pit ? delta(p, s_.pitting_factor) : delta(p));
     return true;
   }
@@ -246,7 +284,7 @@ class Walk {
   // Removes thickness from texel i, ending exactly on the target mass; a hole when it goes through.
   void deepen(std::uint32_t i, double d) {
     d = std::min(d, s_.thickness - cell_[i].loss);
-    const double area_rho = surface_.area(i) * kIronDensity;
+    const double area_rho = area_[i] * kIronDensity;
     double mass = d * area_rho;
     if (r_.lost_mass_g + mass >= r_.target_mass_g) {
       mass = r_.target_mass_g - r_.lost_mass_g;
@@ -265,10 +303,11 @@ class Walk {
   }
 
   void spread(std::uint32_t from) {
-    std::uint32_t clean[64];
+    std::uint32_t clean[kMaxNeighbours];
     std::size_t count = 0;
-    for (std::uint32_t j : surface_.neighbours(from))
-      if (cell_[j].state == TexelState::Clean && count < 64) clean[count++] = j;
+    surface_.for_each_neighbour(from, [&](std::uint32_t j) {
+      if (cell_[j].state == TexelState::Clean) clean[count++] = j;
+    });
     corrode(clean[walk_random_.below(count)], false);
   }
 
@@ -278,13 +317,13 @@ class Walk {
     cell_[c].state = TexelState::Corroded;
     r_.corroded_years[c] = r_.lost_mass_g;  // turned into years at the end of the run
     --clean_remaining_;
-    for (std::uint32_t j : surface_.neighbours(c)) {
+    surface_.for_each_neighbour(c, [&](std::uint32_t j) {
       --cell_[j].clean;
       if (cell_[j].clean == 0 && cell_[j].list == kFrontier) {
         unlist(j);
         enlist(j, kInterior);
       }
-    }
+    });
     enlist(c, cell_[c].clean > 0 ? kFrontier : kInterior);
     // Pitting mode: pits start at the start points ("a localised surface defect", seed 001
     // sect. 2.2) and at a random share of the texels rust reaches.
@@ -321,19 +360,17 @@ class Walk {
   }
 
   void enlist(std::uint32_t i, std::uint8_t which) {
-    auto& list = which == kFrontier ? frontier_ : interior_;
     cell_[i].list = which;
-    cell_[i].slot = static_cast<std::uint32_t>(list.size());
-    list.push_back(i);
+    cell_[i].slot = lists_.push_back(which_list(which), i);
   }
 
   void unlist(std::uint32_t i) {
     if (cell_[i].list == kNoList) return;
-    auto& list = cell_[i].list == kFrontier ? frontier_ : interior_;
-    const std::uint32_t slot = cell_[i].slot, last = list.back();
-    list[slot] = last;
+    const TexelLists::Which list = which_list(cell_[i].list);
+    const std::uint32_t slot = cell_[i].slot, last = lists_.back(list);
+    lists_.set(list, slot, last);
     cell_[last].slot = slot;
-    list.pop_back();
+    lists_.pop_back(list);
     cell_[i].list = kNoList;
   }
 
@@ -343,20 +380,21 @@ class Walk {
   const WalkSettings& s_;
   Random walk_random_, start_random_;
   WalkResult r_;
-  std::vector<std::uint32_t> frontier_, interior_;
+  TexelLists lists_;  // the frontier and the interior
   // What a step touches of a texel, in 16 bytes: steps pick texels at random, so each one
-  // costs a cache miss or two rather than one per array.
+  // costs a cache miss or two rather than one per array. Trivial, so the cells of a large map
+  // are written once, in parallel, rather than constructed one by one.
   struct Cell {
-    double loss = 0;            // metres
-    std::uint32_t slot = 0;     // position in its list
-    std::uint8_t clean = 0;     // clean neighbours (a texel has at most 24 neighbours)
-    TexelState state = TexelState::Clean;
-    std::uint8_t list = kNoList;
-    std::uint8_t pit = 0;
+    double loss;           // metres
+    std::uint32_t slot;    // position in its list
+    std::uint8_t clean;    // clean neighbours (a texel has at most kMaxNeighbours)
+    TexelState state;
+    std::uint8_t list;
+    std::uint8_t pit;
   };
-  std::vector<Cell> cell_;
+  LargeVector<Cell> cell_;
+  LargeVector<double> area_;  // per texel, m^2 (TexelSurface::area, looked up once)
   std::size_t clean_remaining_ = 0;
-  std::vector<double> sweep_gain_;  // per texel, the loss a sweep adds
   std::uint64_t sweeps_ = 0;
   std::vector<std::uint32_t> batch_;  // texels picked for a batch of spreads
   std::size_t owed_ = 0;  // deepening visits owed by the spreads since the last sweep

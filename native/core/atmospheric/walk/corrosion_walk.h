@@ -22,6 +22,7 @@
 #include "core/atmospheric/law/corrosion_law.h"
 #include "core/atmospheric/starting/start_points.h"
 #include "core/atmospheric/surface/texel_surface.h"
+#include "core/util/large_buffer.h"
 #include "core/util/progress.h"
 
 namespace corrode {
@@ -42,11 +43,12 @@ struct WalkSettings {
 
 enum class TexelState : std::uint8_t { Clean = 0, Corroded = 1, Hole = 2 };
 
+// Per texel arrays on large_buffer pages (written in parallel, freed by the caller as it goes).
 struct WalkResult {
-  std::vector<double> loss;               // per texel, metres, <= thickness
-  std::vector<TexelState> state;
-  std::vector<std::uint8_t> pit;          // 1 for pit texels (pitting mode)
-  std::vector<double> corroded_years;     // surface-wide time at which the texel corroded, -1 clean
+  LargeVector<double> loss;               // per texel, metres, <= thickness
+  LargeVector<TexelState> state;
+  LargeVector<std::uint8_t> pit;          // 1 for pit texels (pitting mode)
+  LargeVector<double> corroded_years;     // surface-wide time at which the texel corroded, -1 clean
   double target_mass_g = 0, lost_mass_g = 0;
   std::size_t start_points = 0, initial_start_points = 0, steps = 0, holes = 0;
   bool exhausted = false;                 // nothing left to corrode before the target
