@@ -38,7 +38,7 @@ STAMP_NAME=.corrode-root-stamp
 PACKAGES=(
   cmake make g++ g++-14 pkgconf
   pybind11-dev python3-dev python3-numpy python3-pytest
-  libembree-dev libopenmesh-dev libopenexr-dev libtbb-dev libgtest-dev libpng-dev
+  libembree-dev libopenmesh-dev libopenexr-dev libtbb-dev libgtest-dev libpng-dev zlib1g-dev libisal-dev
   blender xvfb xauth
   zip unzip ca-certificates
 )

@@ -5,7 +5,7 @@
 set -euo pipefail
 PACKAGES=(
   cmake make g++ pkg-config
-  libembree-dev libopenmesh-dev libopenexr-dev libpng-dev zlib1g-dev libtbb-dev pybind11-dev libgtest-dev
+  libembree-dev libopenmesh-dev libopenexr-dev libpng-dev zlib1g-dev libisal-dev libtbb-dev pybind11-dev libgtest-dev
   python3-dev python3-numpy python3-pytest
   blender xvfb xauth
   debootstrap

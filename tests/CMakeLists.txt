@@ -4,7 +4,7 @@
 find_package(PNG REQUIRED)
 file(GLOB_RECURSE CORRODE_NATIVE_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/native/*_test.cpp)
 add_executable(corrode_tests ${CORRODE_NATIVE_TESTS})
-target_link_libraries(corrode_tests PRIVATE corrode_core corrode_cli_lib OpenEXR::OpenEXR OpenMeshCore PNG::PNG GTest::gtest_main)
+target_link_libraries(corrode_tests PRIVATE corrode_core corrode_cli_lib OpenEXR::OpenEXR OpenMeshCore PNG::PNG ZLIB::ZLIB GTest::gtest_main)
 target_compile_definitions(corrode_tests PRIVATE CORRODE_EMBREE_MAJOR=${CORRODE_EMBREE_MAJOR})
 include(GoogleTest)
 gtest_discover_tests(corrode_tests DISCOVERY_TIMEOUT 60)

@@ -41,7 +41,7 @@ struct PbrBakeRequest {
   bool layers_exr = true;                  // with exr: the layers EXR too (a caller that has it already says no)
   bool png = false;                        // the PBR set as 16-bit PNG
   std::vector<PackingPreset> presets;      // packed PNGs
-  int exr_zip_level = 1, png_level = 1;     // zlib levels: fast, files within ~10% of level 6
+  int exr_zip_level = 1, png_level = 1;     // EXR: zlib level; PNG: deflate_piece.h (1: igzip's fast level)
 };
 
 struct BakedFile {

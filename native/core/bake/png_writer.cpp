@@ -1,6 +1,9 @@
 #include "core/bake/png_writer.h"
 
 #include <zlib.h>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -13,6 +16,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "core/bake/deflate_piece.h"
 #include "core/util/errors.h"
 
 namespace corrode {
@@ -59,63 +63,91 @@ struct RowSource {
 // The file is written here rather than through libpng so that its deflate stream can be made in
 // parallel: the rows are cut into bands of a fixed size (from the image's width alone, so the
 // bytes do not depend on the number of threads), each band is filtered and deflated on its own
-// (a fresh dictionary, ending in a sync flush so the next band's blocks follow on a byte
-// boundary, the last one finishing the stream), and the bands' raw deflate data are joined into
-// one zlib stream with the Adler-32 of the whole (adler32_combine). Every row uses the Sub
-// filter (PNG 1.2 sect. 6.3: each byte less the byte of the previous pixel), which needs no
-// other row, so a band starts anywhere.
+// (deflate_piece.h: a fresh dictionary, ending on a byte boundary, the last one finishing the
+// stream), and the bands' raw deflate data are joined into one zlib stream with the Adler-32 of
+// the whole. Every row uses the Sub filter (PNG 1.2 sect. 6.3: each byte less the byte of the
+// previous pixel), which needs no other row, so a band starts anywhere.
 constexpr std::size_t kBandBytes = std::size_t{1} << 18;  // filtered bytes per band, about
 
-struct Band {
-  std::vector<unsigned char> deflated;
-  uLong adler = 1;
-  std::size_t raw_bytes = 0;
-};
+// v clamped to [0, 1], a NaN to 0, without branches: on noisy maps a branch here is mispredicted
+// for every other sample (maxsd returns its second operand when either is a NaN).
+inline double clamp_unit(double v) {
+#if defined(__SSE2__)
+  return _mm_cvtsd_f64(_mm_min_sd(_mm_max_sd(_mm_set_sd(v), _mm_setzero_pd()), _mm_set_sd(1.0)));
+#else
+  v = v > 0 ? v : 0.0;
+  return v < 1.0 ? v : 1.0;
+#endif
+}
+
+// One channel of a row as 16-bit codes.
+template <bool kSrgb>
+void quantize_row(const float* values, double scale, double offset, int width, std::uint16_t* codes) {
+  const SrgbTable& srgb = srgb_table();
+  int x = 0;
+#if defined(__SSE2__)
+  if constexpr (!kSrgb) {  // two samples at a time, the same double arithmetic as below
+    const __m128d s = _mm_set1_pd(scale), o = _mm_set1_pd(offset), zero = _mm_setzero_pd(), one = _mm_set1_pd(1.0);
+    const __m128d full = _mm_set1_pd(65535.0), half = _mm_set1_pd(0.5);
+    for (; x + 2 <= width; x += 2) {
+      const __m128d f = _mm_cvtps_pd(_mm_castpd_ps(_mm_load_sd(reinterpret_cast<const double*>(values + x))));
+      const __m128d v = _mm_min_pd(_mm_max_pd(_mm_add_pd(_mm_mul_pd(f, s), o), zero), one);
+      const __m128i q = _mm_cvttpd_epi32(_mm_add_pd(_mm_mul_pd(v, full), half));
+      codes[x] = static_cast<std::uint16_t>(_mm_cvtsi128_si32(q));
+      codes[x + 1] = static_cast<std::uint16_t>(_mm_cvtsi128_si32(_mm_srli_si128(q, 4)));
+    }
+  }
+#endif
+  for (; x < width; ++x) {
+    double v = clamp_unit(static_cast<double>(values[x]) * scale + offset);
+    if constexpr (kSrgb) v = srgb(v);
+    codes[x] = static_cast<std::uint16_t>(static_cast<std::int32_t>(v * 65535.0 + 0.5));
+  }
+}
+
+void quantize_channel(const PngChannel& ch, std::size_t first, int width, std::uint16_t* codes) {
+  if (!ch.values) {  // the constant `offset`: one code for the whole row
+    if (ch.srgb)
+      quantize_row<true>(&ch.offset, 1.0, 0.0, 1, codes);
+    else
+      quantize_row<false>(&ch.offset, 1.0, 0.0, 1, codes);
+    std::fill(codes + 1, codes + width, codes[0]);
+  } else if (ch.srgb) {
+    quantize_row<true>(ch.values + first, ch.scale, ch.offset, width, codes);
+  } else {
+    quantize_row<false>(ch.values + first, ch.scale, ch.offset, width, codes);
+  }
+}
 
 // File rows [first, first + count) as filtered 16-bit big-endian samples, deflated.
-void deflate_band(const RowSource& source, int first, int count, bool last, int level, Band& band) {
-  const std::size_t n = static_cast<std::size_t>(source.channels);
-  const std::size_t row_bytes = static_cast<std::size_t>(source.width) * n * 2;
-  const std::size_t bpp = n * 2;
-  const SrgbTable& srgb = srgb_table();
-  std::vector<unsigned char> raw(row_bytes), filtered((row_bytes + 1) * static_cast<std::size_t>(count));
+void deflate_band(const RowSource& source, int first, int count, bool last, int level, DeflatedPiece& band) {
+  const std::size_t n = static_cast<std::size_t>(source.channels), width = static_cast<std::size_t>(source.width);
+  const std::size_t samples = width * n, row_bytes = samples * 2;
+  // Kept by each thread from band to band: no fresh pages for every band.
+  thread_local std::vector<std::uint16_t> code_buffer;
+  thread_local std::vector<unsigned char> filter_buffer;
+  code_buffer.resize(samples + width);
+  filter_buffer.resize((row_bytes + 1) * static_cast<std::size_t>(count));
+  std::uint16_t* const __restrict codes = code_buffer.data();          // a row, pixel-interleaved
+  std::uint16_t* const __restrict channel = code_buffer.data() + samples;  // one channel of it
+  unsigned char* const __restrict filtered = filter_buffer.data();
   for (int k = 0; k < count; ++k) {
     const int file_row = first + k;
-    const std::size_t source_row = static_cast<std::size_t>(source.height - 1 - file_row) * static_cast<std::size_t>(source.width);
+    const std::size_t source_row = static_cast<std::size_t>(source.height - 1 - file_row) * width;
     for (std::size_t c = 0; c < n; ++c) {
-      const PngChannel& ch = (*source.planes)[c];
-      for (int x = 0; x < source.width; ++x) {
-        double v = ch.values ? static_cast<double>(ch.values[source_row + static_cast<std::size_t>(x)]) * ch.scale + ch.offset
-                             : static_cast<double>(ch.offset);
-        if (!(v > 0)) v = 0;  // NaN too
-        v = std::min(v, 1.0);
-        if (ch.srgb) v = srgb(v);
-        const auto q = static_cast<std::uint16_t>(v * 65535.0 + 0.5);
-        unsigned char* sample = raw.data() + (static_cast<std::size_t>(x) * n + c) * 2;
-        sample[0] = static_cast<unsigned char>(q >> 8);
-        sample[1] = static_cast<unsigned char>(q & 0xff);
-      }
+      quantize_channel((*source.planes)[c], source_row, source.width, channel);
+      for (std::size_t x = 0; x < width; ++x) codes[x * n + c] = channel[x];
     }
-    unsigned char* out = filtered.data() + static_cast<std::size_t>(k) * (row_bytes + 1);
-    out[0] = 1;  // Sub
-    for (std::size_t i = 0; i < row_bytes; ++i)
-      out[1 + i] = static_cast<unsigned char>(raw[i] - (i >= bpp ? raw[i - bpp] : 0));
+    // Sub: byte 2j (2j + 1) of the row less byte 2(j - n) (2(j - n) + 1), one pixel back.
+    unsigned char* const out = filtered + static_cast<std::size_t>(k) * (row_bytes + 1);
+    out[0] = 1;
+    for (std::size_t j = 0; j < samples; ++j) {
+      const unsigned here = codes[j], before = j >= n ? codes[j - n] : 0u;
+      out[1 + 2 * j] = static_cast<unsigned char>((here >> 8) - (before >> 8));
+      out[2 + 2 * j] = static_cast<unsigned char>(here - before);
+    }
   }
-  band.raw_bytes = filtered.size();
-  band.adler = adler32_z(1L, filtered.data(), filtered.size());
-
-  z_stream z{};
-  if (deflateInit2(&z, level, Z_DEFLATED, -15, 8, Z_DEFAULT_STRATEGY) != Z_OK) throw std::bad_alloc();
-  band.deflated.resize(deflateBound(&z, static_cast<uLong>(filtered.size())) + 16);
-  z.next_in = filtered.data();
-  z.avail_in = static_cast<uInt>(filtered.size());
-  z.next_out = band.deflated.data();
-  z.avail_out = static_cast<uInt>(band.deflated.size());
-  const int status = deflate(&z, last ? Z_FINISH : Z_SYNC_FLUSH);
-  const bool done = last ? status == Z_STREAM_END : status == Z_OK && z.avail_in == 0;
-  band.deflated.resize(band.deflated.size() - z.avail_out);
-  deflateEnd(&z);
-  if (!done) throw std::runtime_error("deflate failed");
+  deflate_piece(filtered, filter_buffer.size(), last, level, band);
 }
 
 void put32(std::vector<unsigned char>& out, std::uint32_t v) {
@@ -136,7 +168,7 @@ bool write_chunk(std::FILE* file, const char* type, const unsigned char* data, s
          std::fwrite(tail.data(), 1, tail.size(), file) == tail.size();
 }
 
-bool write_file(std::FILE* file, const RowSource& source, bool srgb, const std::vector<Band>& bands) {
+bool write_file(std::FILE* file, const RowSource& source, bool srgb, const std::vector<DeflatedPiece>& bands) {
   static const unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
   static const unsigned char kColorType[] = {0, 4, 2, 6};  // grey, grey + alpha, RGB, RGBA
   std::vector<unsigned char> header;
@@ -150,10 +182,10 @@ bool write_file(std::FILE* file, const RowSource& source, bool srgb, const std::
   // zlib header: deflate with a 32 KiB window, no preset dictionary (0x7801 is a multiple of 31).
   const unsigned char zlib_header[2] = {0x78, 0x01};
   if (!write_chunk(file, "IDAT", zlib_header, 2)) return false;
-  uLong adler = 1;
-  for (const Band& band : bands) {
-    if (!band.deflated.empty() && !write_chunk(file, "IDAT", band.deflated.data(), band.deflated.size())) return false;
-    adler = adler32_combine(adler, band.adler, static_cast<z_off_t>(band.raw_bytes));
+  std::uint32_t adler = 1;
+  for (const DeflatedPiece& band : bands) {
+    if (!band.bytes.empty() && !write_chunk(file, "IDAT", band.bytes.data(), band.bytes.size())) return false;
+    adler = combine_adler(adler, band.adler, band.raw_bytes);
   }
   std::vector<unsigned char> trailer;
   put32(trailer, static_cast<std::uint32_t>(adler));
@@ -172,7 +204,7 @@ void write_png16(const std::string& path, int width, int height, const std::vect
   const std::size_t row_bytes = static_cast<std::size_t>(width) * channels.size() * 2 + 1;
   const int band_rows = static_cast<int>(std::max<std::size_t>(1, kBandBytes / row_bytes));
   const int band_count = (height + band_rows - 1) / band_rows;
-  std::vector<Band> bands(static_cast<std::size_t>(band_count));
+  std::vector<DeflatedPiece> bands(static_cast<std::size_t>(band_count));
   tbb::parallel_for(0, band_count, [&](int b) {
     const int first = b * band_rows;
     deflate_band(source, first, std::min(band_rows, height - first), b + 1 == band_count, options.compression_level,

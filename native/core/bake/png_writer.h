@@ -1,12 +1,13 @@
 // 16-bit PNG files of baked maps (grey, grey + alpha, RGB or RGBA). Blender's first pixel row
 // is the last PNG row, so rows are flipped on the way out and the map loads upright. The file
-// is written with zlib directly (PNG 1.2: signature, IHDR, sRGB, IDAT, IEND), its rows deflated
-// in parallel bands that join into one zlib stream; the bytes are the same on any thread count.
+// is written directly (PNG 1.2: signature, IHDR, sRGB, IDAT, IEND), its rows deflated in
+// parallel bands that join into one zlib stream; the bytes are the same on any thread count.
 //
 // Each channel is a plane (row 0 at the bottom, TexelImage) mapped to clamp(value·scale +
 // offset, 0, 1), or the constant `offset` when it has no plane; sRGB channels get the sRGB
-// transfer curve (IEC 61966-2-1) and the file an sRGB chunk. zlib runs at a low level with the
-// Sub filter: maps compress nearly as well and several times faster than at zlib's default.
+// transfer curve (IEC 61966-2-1) and the file an sRGB chunk. Rows use the Sub filter and a fast
+// deflate (deflate_piece.h: ISA-L's igzip at levels 1 to 3): maps compress about as well as at
+// zlib's default level, many times faster.
 #pragma once
 
 #include <string>
@@ -21,7 +22,7 @@ struct PngChannel {
 };
 
 struct PngOptions {
-  int compression_level = 2;  // zlib, 0..9
+  int compression_level = 1;  // 0 stored, 1..3 igzip, 4..9 zlib (deflate_piece.h)
 };
 
 // Throws InvalidInput for 0 or more than 4 channels or a bad size, std::runtime_error when the
