@@ -1,11 +1,13 @@
 #include "core/bake/margin_padding.h"
 
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <string>
 
 #include "core/util/errors.h"
+#include "core/util/large_buffer.h"
 
 namespace corrode {
 
@@ -15,7 +17,7 @@ namespace {
 constexpr int kDx[8] = {-1, 0, 1, -1, 1, -1, 0, 1};
 constexpr int kDy[8] = {-1, -1, -1, 0, 0, 1, 1, 1};
 
-std::uint8_t filled_neighbours(const std::vector<std::uint8_t>& filled, int w, int h, int x, int y) {
+std::uint8_t filled_neighbours(const LargeVector<std::uint8_t>& filled, int w, int h, int x, int y) {
   std::uint8_t mask = 0;
   for (int k = 0; k < 8; ++k) {
     const int nx = x + kDx[k], ny = y + kDy[k];
@@ -35,8 +37,10 @@ PaddingPlan plan_padding(const TexelCoverage& coverage, int margin) {
   plan.height = h;
   plan.pass_start.push_back(0);
   if (margin == 0) return plan;
-  std::vector<std::uint8_t> filled(coverage.triangle.size());
-  for (std::size_t i = 0; i < filled.size(); ++i) filled[i] = coverage.triangle[i] >= 0;
+  LargeVector<std::uint8_t> filled(coverage.triangle.size());  // every byte written here
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, filled.size(), 1 << 16), [&](const tbb::blocked_range<std::size_t>& range) {
+    for (std::size_t i = range.begin(); i != range.end(); ++i) filled[i] = coverage.triangle[i] >= 0;
+  });
 
   // Pass 0: empty texels beside the islands, found row by row in parallel, kept in row order.
   std::vector<std::vector<std::uint32_t>> rows(static_cast<std::size_t>(h));

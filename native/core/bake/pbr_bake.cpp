@@ -107,11 +107,20 @@ class StageClock {
  public:
   explicit StageClock(std::vector<BakeStage>& stages)
       : stages_(stages), start_(std::chrono::steady_clock::now()), cpu_start_(std::clock()) {}
+  // Time since the last lap, added to the stage's total (a stage may come back: files are
+  // written between other stages).
   void lap(const std::string& name) {
     const auto now = std::chrono::steady_clock::now();
     const std::clock_t cpu = std::clock();
-    stages_.push_back({name, std::chrono::duration<double>(now - start_).count(),
-                       static_cast<double>(cpu - cpu_start_) / CLOCKS_PER_SEC});
+    const double wall = std::chrono::duration<double>(now - start_).count();
+    const double seconds = static_cast<double>(cpu - cpu_start_) / CLOCKS_PER_SEC;
+    const auto found = std::find_if(stages_.begin(), stages_.end(), [&](const BakeStage& s) { return s.name == name; });
+    if (found == stages_.end()) {
+      stages_.push_back({name, wall, seconds});
+    } else {
+      found->seconds += wall;
+      found->cpu_seconds += seconds;
+    }
     start_ = now;
     cpu_start_ = cpu;
   }
@@ -194,112 +203,130 @@ struct BakeContext {
   }
 };
 
-// The PBR set (detail, BRDF, normal, padding, EXR and PNG files, presets); every plane it makes
-// is freed on return.
-void write_pbr_set(BakeContext& context) {
-  const SurfaceMesh& mesh = context.mesh;
-  const std::span<const float> uvs = context.uvs;
-  const PbrBakeRequest& r = context.r;
-  const TexelCoverage& coverage = context.coverage;
-  const PaddingPlan& plan = context.plan;
-  PendingFiles& pending = context.pending;
-  PbrBakeResult& result = context.result;
-  StageClock& clock = context.clock;
-  Progress& progress = context.progress;
-  const ExrOptions& exr_options = context.exr_options;
-  const ExrOptions& noisy_exr_options = context.noisy_exr_options;
-  const PngOptions& png_options = context.png_options;
-  const auto path_of = [&](const std::string& stem, const char* extension) { return context.path_of(stem, extension); };
+// The PBR set's files, written in whatever order frees memory soonest and listed in the fixed
+// order of the contract (EXR files, then PNG files, each in the order of the maps).
+class PbrFiles {
+ public:
+  PbrFiles(BakeContext& context, std::size_t count) : context_(context), count_(count) {}
 
-  const CornerFrames frames = corner_frames(mesh, uvs, r.corner_normals, r.corner_tangents);
-  const TexelGeometry geometry(mesh, uvs, frames);
+  void exr(std::size_t order, const char* kind, std::vector<ExrChannel> channels, const ExrOptions& options) {
+    const std::string path = context_.path_of(kind, ".exr");
+    write_exr(context_.pending.add(path), context_.r.width, context_.r.height, channels, options);
+    std::vector<std::string> names;
+    for (const ExrChannel& c : channels) names.push_back(c.name);
+    done({order, {kind, "exr", path, names}}, "write exr");
+  }
+  void png(std::size_t order, const std::string& kind, const std::string& stem, const std::vector<PngChannel>& channels,
+           std::vector<std::string> meanings) {
+    const std::string path = context_.path_of(stem, ".png");
+    write_png16(context_.pending.add(path), context_.r.width, context_.r.height, channels, context_.png_options);
+    done({kExrSlots + order, {kind, "png", path, std::move(meanings)}}, "write png");
+  }
+  // Fraction of the whole bake reached after `files` more files (files span 0.5 to 0.92, the
+  // normal map's 0.06 inside it).
+  double fraction(std::size_t files_written, bool normal_done) const {
+    return 0.5 + 0.36 * static_cast<double>(files_written) / static_cast<double>(std::max<std::size_t>(count_, 1)) +
+           (normal_done ? 0.06 : 0.0);
+  }
+  std::size_t written() const { return listed_.size(); }
+  void normal_done() { normal_done_ = true; }
+  void list_in_order() {
+    std::sort(listed_.begin(), listed_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (auto& [order, file] : listed_) context_.result.files.push_back(std::move(file));
+  }
+
+ private:
+  static constexpr std::size_t kExrSlots = 100;
+  void done(std::pair<std::size_t, BakedFile> file, const char* stage) {
+    listed_.push_back(std::move(file));
+    context_.clock.lap(stage);
+    context_.progress.report(fraction(listed_.size(), normal_done_), stage);
+  }
+  BakeContext& context_;
+  std::size_t count_;
+  bool normal_done_ = false;
+  std::vector<std::pair<std::size_t, BakedFile>> listed_;
+};
+
+// The PBR set (detail, BRDF, normal, padding, EXR and PNG files, presets); every plane it makes
+// is freed on return. The base colour's files go first and its planes are given back, so that
+// the normal map is made on their pages (large_buffer::ReuseScope) rather than on fresh ones:
+// on a virtual machine a fresh page costs more than the texels written into it.
+void write_pbr_set(BakeContext& context) {
+  const PbrBakeRequest& r = context.r;
+  const CornerFrames frames = corner_frames(context.mesh, context.uvs, r.corner_normals, r.corner_tangents);
+  const TexelGeometry geometry(context.mesh, context.uvs, frames);
   PbrLayers layers;
   layers.vertex = r.vertex_layers;
   layers.texel_coverage = find_coverage(r.texel_layers);
   for (const TexelLayer& t : r.texel_layers)
     if (&t != layers.texel_coverage) layers.texel.push_back(t);
-  PbrTexels maps = evaluate_pbr_texels(mesh, coverage, geometry, layers, result.detail, r.appearance,
-                                       Progress::Span(progress, 0.12, 0.5, "boundary detail"));
-  result.covered_texels = maps.covered_texels;
-  result.rust_texels = maps.rust_texels;
-  clock.lap("detail+brdf");
+  PbrTexels maps = evaluate_pbr_texels(context.mesh, context.coverage, geometry, layers, context.result.detail,
+                                       r.appearance, Progress::Span(context.progress, 0.12, 0.5, "boundary detail"));
+  context.result.covered_texels = maps.covered_texels;
+  context.result.rust_texels = maps.rust_texels;
+  const double lo = maps.height_min, hi = maps.height_max;
+  context.result.height_min = lo;
+  context.result.height_max = hi;
+  context.clock.lap("detail+brdf");
+
+  const auto pad = [&](std::vector<FloatPlane*> planes) {
+    tbb::parallel_for(std::size_t{0}, planes.size(), [&](std::size_t p) { apply_padding(context.plan, *planes[p]); });
+    context.clock.lap("padding");
+  };
+  // Every map but the height, which the normal map reads unpadded.
+  std::vector<FloatPlane*> padded_first = {&maps.base_color[0], &maps.base_color[1], &maps.base_color[2], &maps.roughness,
+                                           &maps.metallic, &maps.opacity, &maps.rust};
+  if (maps.has_age) padded_first.push_back(&maps.age);
+  pad(padded_first);
+
+  // Values in [0, 1] go to EXR as half floats (11 significant bits, finer than any 8-bit map and
+  // half the bytes to compress); height (micrometres to millimetres) and age stay 32-bit.
+  const ExrOptions &exr = context.exr_options, &noisy_exr = context.noisy_exr_options;
+  const std::size_t exr_count = r.exr ? (maps.has_age ? 7 : 6) : 0, png_count = (r.png ? 6 : 0) + r.presets.size();
+  PbrFiles files(context, exr_count + png_count);
+  if (r.exr)
+    files.exr(0, "base_color", {{"R", maps.base_color[0].data(), true}, {"G", maps.base_color[1].data(), true},
+                                {"B", maps.base_color[2].data(), true}}, exr);
+  if (r.png)
+    files.png(0, "base_color", "base_color",
+              {{maps.base_color[0].data(), 1, 0, true}, {maps.base_color[1].data(), 1, 0, true}, {maps.base_color[2].data(), 1, 0, true}},
+              {"R", "G", "B"});
+  for (FloatPlane& plane : maps.base_color) FloatPlane().swap(plane);
 
   std::array<FloatPlane, 3> normal;
-  height_to_normal(maps.height, coverage, geometry, normal, Progress::Span(progress, 0.5, 0.6, "normal"));
-  const double lo = maps.height_min, hi = maps.height_max;
-  result.height_min = lo;
-  result.height_max = hi;
-  clock.lap("normal");
+  const double normal_from = files.fraction(files.written(), false);
+  height_to_normal(maps.height, context.coverage, geometry, normal,
+                   Progress::Span(context.progress, normal_from, normal_from + 0.06, "normal"));
+  files.normal_done();
+  context.clock.lap("normal");
+  pad({&maps.height, &normal[0], &normal[1], &normal[2]});
 
-  std::vector<FloatPlane*> planes = {&maps.base_color[0], &maps.base_color[1], &maps.base_color[2],
-                                             &maps.roughness, &maps.metallic, &maps.height, &maps.opacity,
-                                             &maps.rust, &normal[0], &normal[1], &normal[2]};
-  if (maps.has_age) planes.push_back(&maps.age);
-  tbb::parallel_for(std::size_t{0}, planes.size(), [&](std::size_t p) { apply_padding(plan, *planes[p]); });
-  progress.report(0.62, "padding");
-  clock.lap("padding");
-
-  const int w = r.width, h = r.height;
   if (r.exr) {
-    // Values in [0, 1] as half floats (11 significant bits, finer than any 8-bit map and half the
-    // bytes to compress); height (micrometres to millimetres) and age stay 32-bit.
-    struct ExrMap {
-      const char* kind;
-      std::vector<ExrChannel> channels;
-      const ExrOptions* options;
-    };
-    std::vector<ExrMap> exr_maps = {
-        {"base_color", {{"R", maps.base_color[0].data(), true}, {"G", maps.base_color[1].data(), true}, {"B", maps.base_color[2].data(), true}}, &exr_options},
-        {"roughness", {{"Y", maps.roughness.data(), true}}, &exr_options},
-        {"metallic", {{"Y", maps.metallic.data(), true}}, &exr_options},
-        {"normal", {{"R", normal[0].data(), true}, {"G", normal[1].data(), true}, {"B", normal[2].data(), true}}, &exr_options},
-        {"height", {{"Y", maps.height.data()}}, &noisy_exr_options},
-        {"opacity", {{"Y", maps.opacity.data(), true}}, &exr_options}};
-    if (maps.has_age) exr_maps.push_back({"age", {{"Y", maps.age.data()}}, &exr_options});
-    for (std::size_t k = 0; k < exr_maps.size(); ++k) {
-      const std::string path = path_of(exr_maps[k].kind, ".exr");
-      write_exr(pending.add(path), w, h, exr_maps[k].channels, *exr_maps[k].options);
-      std::vector<std::string> names;
-      for (const ExrChannel& c : exr_maps[k].channels) names.push_back(c.name);
-      result.files.push_back({exr_maps[k].kind, "exr", path, names});
-      progress.report(0.62 + 0.14 * static_cast<double>(k + 1) / static_cast<double>(exr_maps.size()), "write exr");
-    }
-    clock.lap("write exr");
+    files.exr(1, "roughness", {{"Y", maps.roughness.data(), true}}, exr);
+    files.exr(2, "metallic", {{"Y", maps.metallic.data(), true}}, exr);
+    files.exr(3, "normal", {{"R", normal[0].data(), true}, {"G", normal[1].data(), true}, {"B", normal[2].data(), true}}, exr);
+    files.exr(4, "height", {{"Y", maps.height.data()}}, noisy_exr);
+    files.exr(5, "opacity", {{"Y", maps.opacity.data(), true}}, exr);
+    if (maps.has_age) files.exr(6, "age", {{"Y", maps.age.data()}}, exr);
   }
-
-  struct PngMap {
-    std::string kind, stem;
-    std::vector<PngChannel> channels;
-    std::vector<std::string> meanings;
-  };
-  std::vector<PngMap> png_maps;
   if (r.png) {
     const float range = static_cast<float>(hi - lo);
     const PngChannel height = range > 0 ? PngChannel{maps.height.data(), 1.0f / range, static_cast<float>(-lo / (hi - lo)), false}
                                         : PngChannel{nullptr, 1, 0, false};
-    png_maps = {{"base_color", "base_color",
-                 {{maps.base_color[0].data(), 1, 0, true}, {maps.base_color[1].data(), 1, 0, true}, {maps.base_color[2].data(), 1, 0, true}},
-                 {"R", "G", "B"}},
-                {"roughness", "roughness", {{maps.roughness.data()}}, {"Y"}},
-                {"metallic", "metallic", {{maps.metallic.data()}}, {"Y"}},
-                {"normal", "normal", {{normal[0].data()}, {normal[1].data()}, {normal[2].data()}}, {"R", "G", "B"}},
-                {"height", "height", {height}, {"Y"}},
-                {"opacity", "opacity", {{maps.opacity.data()}}, {"Y"}}};
+    files.png(1, "roughness", "roughness", {{maps.roughness.data()}}, {"Y"});
+    files.png(2, "metallic", "metallic", {{maps.metallic.data()}}, {"Y"});
+    files.png(3, "normal", "normal", {{normal[0].data()}, {normal[1].data()}, {normal[2].data()}}, {"R", "G", "B"});
+    files.png(4, "height", "height", {height}, {"Y"});
+    files.png(5, "opacity", "opacity", {{maps.opacity.data()}}, {"Y"});
   }
-  for (PackingPreset preset : r.presets) {
+  for (std::size_t k = 0; k < r.presets.size(); ++k) {
+    const PackingPreset preset = r.presets[k];
     const PackingPlanes sources{maps.roughness.data(), maps.metallic.data(), maps.rust.data()};
-    png_maps.push_back({std::string(packing_preset_name(preset)), std::string(packing_file_stem(preset)),
-                        packed_channels(preset, sources), packing_channel_meanings(preset)});
+    files.png(6 + k, std::string(packing_preset_name(preset)), std::string(packing_file_stem(preset)),
+              packed_channels(preset, sources), packing_channel_meanings(preset));
   }
-  // One file after another, each deflated in parallel bands (png_writer.cpp).
-  for (std::size_t k = 0; k < png_maps.size(); ++k) {
-    const std::string path = path_of(png_maps[k].stem, ".png");
-    write_png16(pending.add(path), w, h, png_maps[k].channels, png_options);
-    result.files.push_back({png_maps[k].kind, "png", path, png_maps[k].meanings});
-    progress.report(0.76 + 0.14 * static_cast<double>(k + 1) / static_cast<double>(png_maps.size()), "write png");
-  }
-  if (!png_maps.empty()) clock.lap("write png");
-
+  files.list_in_order();
 }
 
 // The "layers" EXR: every layer as given, padded.
@@ -309,7 +336,7 @@ void write_layers(BakeContext& context) {
   for (std::size_t k = 0; k < layers.planes.size(); ++k) channels.push_back({layers.names[k], layers.planes[k].data()});
   const std::string path = context.path_of("rust", ".exr");
   write_exr(context.pending.add(path), context.r.width, context.r.height, channels, context.noisy_exr_options);
-  context.result.files.insert(context.result.files.begin(), {"layers", "exr", path, layers.names});
+  context.result.files.insert(context.result.files.begin(), {"layers", "exr", path, layers.names});  // listed first
   context.progress.report(0.98, "layers");
   context.clock.lap("layers");
 }
