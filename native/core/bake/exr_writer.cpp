@@ -15,6 +15,7 @@
 #include <stdexcept>
 
 #include "core/util/errors.h"
+#include "core/util/large_buffer.h"
 
 namespace corrode {
 
@@ -51,17 +52,24 @@ void write_exr(const std::string& path, int width, int height, const std::vector
     Imf::OutputFile file(path.c_str(), header, threads);
     // Blocks of scanlines (a multiple of ZIP's 16), each copied bottom-up into a small buffer in
     // parallel (and turned into half floats there: OpenEXR writes a channel from its own pixel type only).
+    // One block for every channel's lines: a large one comes on huge pages and, within a bake,
+    // back from the file before (large_buffer::ReuseScope).
     const int block = 256;
-    std::vector<std::vector<char>> buffers(channels.size());
-    for (std::size_t c = 0; c < channels.size(); ++c)
-      buffers[c].resize((channels[c].half ? sizeof(Imath::half) : sizeof(float)) * w * static_cast<std::size_t>(block));
+    std::vector<char*> buffers(channels.size());
+    std::size_t block_bytes = 0;
+    for (const ExrChannel& c : channels) block_bytes += (c.half ? sizeof(Imath::half) : sizeof(float)) * w * static_cast<std::size_t>(block);
+    LargeVector<char> line_block(block_bytes);
+    for (std::size_t c = 0, at = 0; c < channels.size(); ++c) {
+      buffers[c] = line_block.data() + at;
+      at += (channels[c].half ? sizeof(Imath::half) : sizeof(float)) * w * static_cast<std::size_t>(block);
+    }
     for (int first = 0; first < height; first += block) {
       const int lines = std::min(block, height - first);
       tbb::parallel_for(0, lines, [&](int k) {
         for (std::size_t c = 0; c < channels.size(); ++c) {
           const float* source = channels[c].values + static_cast<std::size_t>(height - 1 - (first + k)) * w;
           const std::size_t size = channels[c].half ? sizeof(Imath::half) : sizeof(float);
-          char* target = buffers[c].data() + static_cast<std::size_t>(k) * w * size;
+          char* target = buffers[c] + static_cast<std::size_t>(k) * w * size;
           if (channels[c].half) {
             auto* out = reinterpret_cast<Imath::half*>(target);
             for (std::size_t x = 0; x < w; ++x) out[x] = Imath::half(source[x]);
@@ -75,7 +83,7 @@ void write_exr(const std::string& path, int width, int height, const std::vector
         const std::size_t size = channels[c].half ? sizeof(Imath::half) : sizeof(float);
         // OpenEXR addresses scanline y at base + y * yStride: shift the base by the block's first line.
         const std::size_t stride = size * w;
-        char* base = buffers[c].data() - static_cast<std::ptrdiff_t>(first) * static_cast<std::ptrdiff_t>(stride);
+        char* base = buffers[c] - static_cast<std::ptrdiff_t>(first) * static_cast<std::ptrdiff_t>(stride);
         frame.insert(channels[c].name, Imf::Slice(channels[c].half ? Imf::HALF : Imf::FLOAT, base, size, stride));
       }
       file.setFrameBuffer(frame);

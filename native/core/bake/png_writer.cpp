@@ -4,7 +4,8 @@
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
-#include <tbb/parallel_for.h>
+#include <tbb/parallel_pipeline.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <cmath>
@@ -168,7 +169,8 @@ bool write_chunk(std::FILE* file, const char* type, const unsigned char* data, s
          std::fwrite(tail.data(), 1, tail.size(), file) == tail.size();
 }
 
-bool write_file(std::FILE* file, const RowSource& source, bool srgb, const std::vector<DeflatedPiece>& bands) {
+// Signature, header chunks and the zlib stream's two-byte header (in an IDAT of its own).
+bool write_head(std::FILE* file, const RowSource& source, bool srgb) {
   static const unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
   static const unsigned char kColorType[] = {0, 4, 2, 6};  // grey, grey + alpha, RGB, RGBA
   std::vector<unsigned char> header;
@@ -181,14 +183,13 @@ bool write_file(std::FILE* file, const RowSource& source, bool srgb, const std::
   if (srgb && !write_chunk(file, "sRGB", &intent, 1)) return false;
   // zlib header: deflate with a 32 KiB window, no preset dictionary (0x7801 is a multiple of 31).
   const unsigned char zlib_header[2] = {0x78, 0x01};
-  if (!write_chunk(file, "IDAT", zlib_header, 2)) return false;
-  std::uint32_t adler = 1;
-  for (const DeflatedPiece& band : bands) {
-    if (!band.bytes.empty() && !write_chunk(file, "IDAT", band.bytes.data(), band.bytes.size())) return false;
-    adler = combine_adler(adler, band.adler, band.raw_bytes);
-  }
+  return write_chunk(file, "IDAT", zlib_header, 2);
+}
+
+// The Adler-32 of the whole stream, then the end.
+bool write_tail(std::FILE* file, std::uint32_t adler) {
   std::vector<unsigned char> trailer;
-  put32(trailer, static_cast<std::uint32_t>(adler));
+  put32(trailer, adler);
   return write_chunk(file, "IDAT", trailer.data(), trailer.size()) && write_chunk(file, "IEND", nullptr, 0);
 }
 
@@ -204,17 +205,37 @@ void write_png16(const std::string& path, int width, int height, const std::vect
   const std::size_t row_bytes = static_cast<std::size_t>(width) * channels.size() * 2 + 1;
   const int band_rows = static_cast<int>(std::max<std::size_t>(1, kBandBytes / row_bytes));
   const int band_count = (height + band_rows - 1) / band_rows;
-  std::vector<DeflatedPiece> bands(static_cast<std::size_t>(band_count));
-  tbb::parallel_for(0, band_count, [&](int b) {
-    const int first = b * band_rows;
-    deflate_band(source, first, std::min(band_rows, height - first), b + 1 == band_count, options.compression_level,
-                 bands[static_cast<std::size_t>(b)]);
-  });
   const bool srgb = std::any_of(channels.begin(), channels.end(), [](const PngChannel& c) { return c.srgb; });
 
   std::FILE* file = std::fopen(path.c_str(), "wb");
   if (!file) throw std::runtime_error("cannot write '" + path + "': " + std::strerror(errno));
-  const bool written = write_file(file, source, srgb, bands);
+  bool written = write_head(file, source, srgb);
+  // Bands deflated in parallel and written in order as they come: only the bands in flight are
+  // held, and the file grows while later bands are still being deflated.
+  std::uint32_t adler = 1;
+  int next = 0;
+  const auto bands = tbb::make_filter<void, int>(tbb::filter_mode::serial_in_order, [&](tbb::flow_control& control) {
+    if (next == band_count || !written) control.stop();
+    return next++;
+  });
+  const auto deflated = tbb::make_filter<int, DeflatedPiece>(tbb::filter_mode::parallel, [&](int b) {
+    const int first = b * band_rows;
+    DeflatedPiece band;
+    deflate_band(source, first, std::min(band_rows, height - first), b + 1 == band_count, options.compression_level, band);
+    return band;
+  });
+  const auto appended = tbb::make_filter<DeflatedPiece, void>(tbb::filter_mode::serial_in_order, [&](const DeflatedPiece& band) {
+    written = written && (band.bytes.empty() || write_chunk(file, "IDAT", band.bytes.data(), band.bytes.size()));
+    adler = combine_adler(adler, band.adler, band.raw_bytes);
+  });
+  try {
+    tbb::parallel_pipeline(static_cast<std::size_t>(4 * tbb::this_task_arena::max_concurrency()), bands & deflated & appended);
+  } catch (...) {
+    std::fclose(file);
+    std::remove(path.c_str());
+    throw;
+  }
+  written = written && write_tail(file, adler);
   const bool closed = std::fclose(file) == 0;
   if (!written || !closed) {
     std::remove(path.c_str());
