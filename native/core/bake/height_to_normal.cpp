@@ -32,6 +32,8 @@ void height_to_normal(std::span<const float> height, const TexelCoverage& covera
   };
   parallel_for_reporting(static_cast<std::size_t>(h), progress, [&](std::size_t row) {
     const int y = static_cast<int>(row);
+    std::int32_t derivatives_of = -1;  // the triangle whose derivatives are at hand
+    SurfaceDerivatives derivatives;
     for (int x = 0; x < w; ++x) {
       const std::size_t i = static_cast<std::size_t>(y) * w + x;
       const std::int32_t t = coverage.triangle[i];
@@ -40,7 +42,11 @@ void height_to_normal(std::span<const float> height, const TexelCoverage& covera
       const double h_u = slope(i, covered(x - 1, y), covered(x + 1, y), 1) * w;
       const double h_v = slope(i, covered(x, y - 1), covered(x, y + 1), static_cast<std::size_t>(w)) * h;
       if (h_u == 0 && h_v == 0) continue;
-      const Vec3 n = tangent_space_normal(h_u, h_v, geometry.frame(t, &coverage.barycentric[3 * i]));
+      if (t != derivatives_of) {
+        derivatives = geometry.derivatives(t);
+        derivatives_of = t;
+      }
+      const Vec3 n = tangent_space_normal(h_u, h_v, geometry.frame(t, &coverage.barycentric[3 * i], derivatives));
       rgb[0][i] = static_cast<float>(n.x * 0.5 + 0.5);
       rgb[1][i] = static_cast<float>(n.y * 0.5 + 0.5);
       rgb[2][i] = static_cast<float>(n.z * 0.5 + 0.5);

@@ -18,6 +18,11 @@ struct TexelFrame {
   Vec3 dpdu, dpdv;                  // metres per unit of u and v (zero where the UVs have no area)
 };
 
+// dP/du and dP/dv of one triangle, the same at each of its texels.
+struct SurfaceDerivatives {
+  Vec3 dpdu, dpdv;
+};
+
 class TexelGeometry {
  public:
   // Keeps references: mesh, uvs (M * 6) and frames must outlive this object.
@@ -26,7 +31,11 @@ class TexelGeometry {
 
   // Barycentric point of triangle t (weights w[0..2] of its corners).
   Vec3 position(std::int32_t t, const float* w) const;
-  TexelFrame frame(std::int32_t t, const float* w) const;
+  TexelFrame frame(std::int32_t t, const float* w) const { return frame(t, w, derivatives(t)); }
+  // The same with the triangle's derivatives already at hand (a row of texels mostly stays on one
+  // triangle: computing them once per run of texels saves six divisions a texel).
+  TexelFrame frame(std::int32_t t, const float* w, const SurfaceDerivatives& d) const;
+  SurfaceDerivatives derivatives(std::int32_t t) const;
 
  private:
   const SurfaceMesh& mesh_;
