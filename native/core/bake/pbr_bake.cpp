@@ -149,23 +149,27 @@ LayerPlanes bake_layer_planes(const SurfaceMesh& mesh, const TexelCoverage& cove
   LayerPlanes out;
   const TexelLayer* mask = find_coverage(r.texel_layers);
   const std::size_t texels = coverage.triangle.size();
+  // Every per-vertex layer in one pass, so the coverage (16 bytes a texel) is read once.
+  const std::size_t vertex_layers = r.vertex_layers.size();
   for (const NamedField& f : r.vertex_layers) {
-    FloatPlane plane(texels);
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, texels, 8192), [&](const tbb::blocked_range<std::size_t>& range) {
-      for (std::size_t i = range.begin(); i != range.end(); ++i) {
-        const std::int32_t t = coverage.triangle[i];
-        if (t < 0) {
-          plane[i] = 0.f;
-          continue;
-        }
-        const Triangle& tri = mesh.triangle(static_cast<std::size_t>(t));
-        const float* w = &coverage.barycentric[3 * i];
-        plane[i] = w[0] * f.values[tri[0]] + w[1] * f.values[tri[1]] + w[2] * f.values[tri[2]];
-      }
-    });
     out.names.push_back(f.name);
-    out.planes.push_back(std::move(plane));
+    out.planes.emplace_back(texels);
   }
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, texels, 8192), [&](const tbb::blocked_range<std::size_t>& range) {
+    for (std::size_t i = range.begin(); i != range.end(); ++i) {
+      const std::int32_t t = coverage.triangle[i];
+      if (t < 0) {
+        for (std::size_t k = 0; k < vertex_layers; ++k) out.planes[k][i] = 0.f;
+        continue;
+      }
+      const Triangle& tri = mesh.triangle(static_cast<std::size_t>(t));
+      const float* w = &coverage.barycentric[3 * i];
+      for (std::size_t k = 0; k < vertex_layers; ++k) {
+        const std::span<const float> v = r.vertex_layers[k].values;
+        out.planes[k][i] = w[0] * v[tri[0]] + w[1] * v[tri[1]] + w[2] * v[tri[2]];
+      }
+    }
+  });
   for (const TexelLayer& t : r.texel_layers) {
     if (&t == mask) continue;
     const TexelMapSampler sampler(t, mask, r.width, r.height);
