@@ -1,6 +1,7 @@
 #include "core/appearance/rust_brdf.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -9,11 +10,26 @@
 
 namespace corrode {
 
-double layer_opacity(double density, double optical_density) {
-  const double d = std::clamp(density, 0.0, 1.0);
-  if (d == 0) return 0;  // bare metal, most texels of a bake: no expm1 to pay
-  return -std::expm1(-optical_density * d) / -std::expm1(-optical_density);
-}
+namespace {
+
+// layer_opacity for one optical density, its normalising denominator worked out once.
+class OpacityCurve {
+ public:
+  explicit OpacityCurve(double optical_density)
+      : optical_density_(optical_density), full_(-std::expm1(-optical_density)) {}
+  double operator()(double density) const {
+    const double d = std::clamp(density, 0.0, 1.0);
+    if (d == 0) return 0;  // bare metal, most texels of a bake: no expm1 to pay
+    return -std::expm1(-optical_density_ * d) / full_;
+  }
+
+ private:
+  double optical_density_, full_;
+};
+
+}  // namespace
+
+double layer_opacity(double density, double optical_density) { return OpacityCurve(optical_density)(density); }
 
 namespace {
 
@@ -51,6 +67,10 @@ BrdfParameters layers_to_brdf(const RustLayers& layers, std::size_t n, const App
   const LinearRgb metal = iron_f0();
   const double rust_roughness = std::min(1.0, s.metal_roughness * s.rust_roughness_factor);
   const LinearRgb bottom = constituent_color(Constituent::Magnetite);
+  const LinearRgb deposit = deposit_color();
+  const OpacityCurve opacity(s.optical_density);
+  std::array<LinearRgb, kConstituentCount> colors;
+  for (std::size_t c = 0; c < kConstituentCount; ++c) colors[c] = constituent_color(static_cast<Constituent>(c));
   BrdfParameters out;
   out.color.resize(3 * n);
   out.roughness.resize(n);
@@ -63,23 +83,23 @@ BrdfParameters layers_to_brdf(const RustLayers& layers, std::size_t n, const App
     for (std::size_t c = 0; c < kConstituentCount; ++c) {
       const double f = at(layers.constituent[c], v);
       density += f;
-      oxide = oxide + constituent_color(static_cast<Constituent>(c)) * f;
+      oxide = oxide + colors[c] * f;
     }
     if (density > 0) oxide = oxide * (1.0 / density);
-    const double a_oxide = layer_opacity(density, s.optical_density);
+    const double a_oxide = opacity(density);
     LinearRgb color = mix(metal, oxide, a_oxide);
     double metallic = 1.0 - a_oxide;
     double roughness = s.metal_roughness + (rust_roughness - s.metal_roughness) * a_oxide;
     double porosity = s.rust_porosity * a_oxide;
     // Deposit over the oxide: a rough, porous, whitish scale.
-    const double a_deposit = layer_opacity(at(layers.deposit, v), s.optical_density);
-    color = mix(color, deposit_color(), a_deposit);
+    const double a_deposit = opacity(at(layers.deposit, v));
+    color = mix(color, deposit, a_deposit);
     metallic *= 1.0 - a_deposit;
     roughness += (rust_roughness - roughness) * a_deposit;
     porosity += (s.rust_porosity - porosity) * a_deposit;
     // Pit and crack bottoms hold black magnetite (their hematite rims are drawn by the
     // material's procedural boundary detail, seed 000 sect. 6).
-    const double a_bottom = layer_opacity(std::max(at(layers.pit, v), at(layers.crack, v)), s.optical_density);
+    const double a_bottom = opacity(std::max(at(layers.pit, v), at(layers.crack, v)));
     color = mix(color, bottom, a_bottom);
     metallic *= 1.0 - a_bottom;
     roughness += (rust_roughness - roughness) * a_bottom;
