@@ -312,7 +312,7 @@ void write_pbr_set(BakeContext& context) {
     files.exr(3, "normal", {{"R", normal[0].data(), true}, {"G", normal[1].data(), true}, {"B", normal[2].data(), true}}, exr);
     files.exr(4, "height", {{"Y", maps.height.data()}}, noisy_exr);
     files.exr(5, "opacity", {{"Y", maps.opacity.data(), true}}, exr);
-    if (maps.has_age) files.exr(6, "age", {{"Y", maps.age.data()}}, exr);
+    if (maps.has_age) files.exr(6, "age", {{"Y", maps.age.data()}}, noisy_exr);
   }
   if (r.png) {
     const float range = static_cast<float>(hi - lo);
@@ -359,7 +359,7 @@ PbrBakeResult bake_pbr(const SurfaceMesh& mesh, std::span<const float> uvs, cons
   PendingFiles pending;
   StageClock clock(result.stages);
   const ExrOptions exr_options{0, r.exr_zip_level};
-  // 32-bit planes of interpolated values (the layers, the height): RLE, see ExrCompression.
+  // 32-bit planes of interpolated values (the layers, the height, the age): RLE, see ExrCompression.
   const ExrOptions noisy_exr_options{0, r.exr_zip_level, ExrCompression::rle};
   const PngOptions png_options{r.png_level};
 
