@@ -20,6 +20,7 @@
 #include "core/atmospheric/simulation/atmospheric_simulation.h"
 #include "core/atmospheric/starting/galvanic_series.h"
 #include "core/util/errors.h"
+#include "core/util/release_storage.h"
 
 namespace corrode::python {
 
@@ -134,7 +135,7 @@ py::dict maps_dict(TexelImage& image) {
     std::vector<float>& values = image.channels[c];
     std::copy_n(values.begin(), std::min<std::size_t>(values.size(), static_cast<std::size_t>(h * w)),
                 plane.mutable_data());
-    std::vector<float>().swap(values);
+    release_storage(values);
     out[py::str(image.channel_names[c])] = plane;
   }
   return out;

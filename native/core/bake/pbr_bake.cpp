@@ -28,6 +28,7 @@
 #include "core/bake/texel_geometry.h"
 #include "core/bake/uv_rasterizer.h"
 #include "core/util/errors.h"
+#include "core/util/release_storage.h"
 
 namespace corrode {
 
@@ -296,7 +297,7 @@ void write_pbr_set(BakeContext& context) {
     files.png(0, "base_color", "base_color",
               {{maps.base_color[0].data(), 1, 0, true}, {maps.base_color[1].data(), 1, 0, true}, {maps.base_color[2].data(), 1, 0, true}},
               {"R", "G", "B"});
-  for (FloatPlane& plane : maps.base_color) FloatPlane().swap(plane);
+  for (FloatPlane& plane : maps.base_color) release_storage(plane);
 
   std::array<FloatPlane, 3> normal;
   const double normal_from = files.fraction(files.written(), false);

@@ -16,6 +16,7 @@
 #include "core/util/errors.h"
 #include "core/util/memory_budget.h"
 #include "core/util/random.h"
+#include "core/util/release_storage.h"
 
 namespace corrode {
 
@@ -107,7 +108,7 @@ AtmosphericResult simulate_atmospheric(const SurfaceMesh& mesh, std::span<const 
   // walk's per-texel doubles freed in between, so the run's peak stays near that of the maps.
   surface.release_walk_structures();
   // Swapped with an empty one to free the storage (= {} would only clear it).
-  decltype(w.pit)().swap(w.pit);
+  release_storage(w.pit);
 
   // Per texel maps: first what the loss and the age make (each texel in parallel, the sums over
   // them in texel order so they come out the same on any thread count).
@@ -149,8 +150,8 @@ AtmosphericResult simulate_atmospheric(const SurfaceMesh& mesh, std::span<const 
     max_loss = std::max(max_loss, w.loss[k]);
   }
   // Swapped with an empty one to free the storage (= {} would only clear it).
-  decltype(w.loss)().swap(w.loss);
-  decltype(w.corroded_years)().swap(w.corroded_years);
+  release_storage(w.loss);
+  release_storage(w.corroded_years);
   // Then what the state alone makes.
   allocate({kHole, kPorosity, kRoughness, kCoverage});
   each_texel([&](std::size_t k, std::size_t i) {

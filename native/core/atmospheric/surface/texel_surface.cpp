@@ -11,6 +11,7 @@
 #include <tbb/parallel_for.h>
 
 #include "core/util/errors.h"
+#include "core/util/release_storage.h"
 
 namespace corrode {
 
@@ -369,11 +370,11 @@ std::span<const std::uint32_t> TexelSurface::seam_neighbours(std::size_t texel) 
 
 void TexelSurface::release_walk_structures() {
   // Swapped with an empty one to free the storage (= {} would only clear it).
-  decltype(links_)().swap(links_);
-  decltype(texel_of_image_)().swap(texel_of_image_);
-  decltype(seam_texels_)().swap(seam_texels_);
-  decltype(seam_start_)().swap(seam_start_);
-  decltype(seam_index_)().swap(seam_index_);
+  release_storage(links_);
+  release_storage(texel_of_image_);
+  release_storage(seam_texels_);
+  release_storage(seam_start_);
+  release_storage(seam_index_);
 }
 
 }  // namespace corrode

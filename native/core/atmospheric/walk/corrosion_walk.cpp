@@ -10,6 +10,7 @@
 #include "core/atmospheric/walk/texel_lists.h"
 #include "core/util/errors.h"
 #include "core/util/random.h"
+#include "core/util/release_storage.h"
 
 namespace corrode {
 
@@ -144,8 +145,8 @@ class Walk {
   void finish() {
     lists_.release();
     // Swapped with an empty one to free the storage (= {} would only clear it).
-    decltype(area_)().swap(area_);
-    decltype(batch_)().swap(batch_);
+    release_storage(area_);
+    release_storage(batch_);
     const std::size_t n = cell_.size();
     r_.loss.resize(n);
     r_.state.resize(n);
@@ -158,7 +159,7 @@ class Walk {
       }
     });
     // Swapped with an empty one to free the storage (= {} would only clear it).
-    decltype(cell_)().swap(cell_);
+    release_storage(cell_);
   }
 
   bool done() const { return r_.lost_mass_g >= r_.target_mass_g; }

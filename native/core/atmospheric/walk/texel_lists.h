@@ -8,6 +8,7 @@
 #include <cstdint>
 
 #include "core/util/large_buffer.h"
+#include "core/util/release_storage.h"
 
 namespace corrode {
 
@@ -32,7 +33,7 @@ class TexelLists {
   // Gives the buffer back (the lists are empty afterwards and must not be used again).
   void release() {
     // Swapped with an empty one to free the storage (= {} would only clear it).
-    decltype(slots_)().swap(slots_);
+    release_storage(slots_);
     size_[0] = size_[1] = 0;
   }
 
