@@ -12,6 +12,8 @@
 #include <cstdint>
 #include <limits>
 
+#include "core/math/perlin_gradient.h"
+
 namespace corrode {
 
 namespace {
@@ -31,21 +33,6 @@ inline std::uint32_t hash_lattice(std::uint32_t x, std::uint32_t y, std::uint32_
   c ^= b; c -= rotl(b, 24);
   return c;
 }
-
-// The 16 gradient directions picked by the low 4 bits of a corner's hash: the 12 cube edges
-// (Perlin's improved noise), four of them twice. Entry h is (u, v) of Cycles' grad3 written out:
-// u = h < 8 ? x : y, v = h < 4 ? y : (h == 12 || h == 14 ? x : z), bit 0 negates u, bit 1 v.
-// A table instead of those selects keeps the hot loop free of unpredictable branches; the dot
-// product is exact all the same (two terms are +-1 times a coordinate, the third is zero).
-struct Gradient {
-  float x, y, z;
-};
-constexpr Gradient kGradients[16] = {
-    {1, 1, 0},  {-1, 1, 0},  {1, -1, 0},  {-1, -1, 0},  // u = x, v = y
-    {1, 0, 1},  {-1, 0, 1},  {1, 0, -1},  {-1, 0, -1},  // u = x, v = z
-    {0, 1, 1},  {0, -1, 1},  {0, 1, -1},  {0, -1, -1},  // u = y, v = z
-    {1, 1, 0},  {0, -1, 1},  {-1, 1, 0},  {0, -1, -1},  // 12, 14: u = y, v = x; 13, 15: u = y, v = z
-};
 
 inline float fade(float t) { return t * t * t * (t * (t * 6.0f - 15.0f) + 10.0f); }
 
@@ -87,10 +74,7 @@ float signed_noise(float x, float y, float z, bool wrap_coordinates, NoiseTextur
   const float gx[2] = {fx, fx - 1.0f}, gy[2] = {fy, fy - 1.0f}, gz[2] = {fz, fz - 1.0f};
   float g[8];
 #pragma GCC unroll 8
-  for (std::uint32_t c = 0; c < 8; ++c) {
-    const Gradient& d = kGradients[cell.h[c] & 15u];
-    g[c] = d.x * gx[c & 1u] + d.y * gy[(c >> 1) & 1u] + d.z * gz[c >> 2];
-  }
+  for (std::uint32_t c = 0; c < 8; ++c) g[c] = perlin_gradient_dot(cell.h[c], gx[c & 1u], gy[(c >> 1) & 1u], gz[c >> 2]);
   const float u = fade(fx), v = fade(fy), w = fade(fz);
   const float u1 = 1.0f - u, v1 = 1.0f - v, w1 = 1.0f - w;
   const float r = w1 * (v1 * (g[0] * u1 + g[1] * u) + v * (g[2] * u1 + g[3] * u)) +

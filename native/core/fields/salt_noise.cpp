@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "core/fields/progress_chunks.h"
+#include "core/math/perlin_gradient.h"
 #include "core/util/errors.h"
 #include "core/util/parallel.h"
 #include "core/util/random.h"
@@ -29,13 +30,8 @@ double fade(double t) { return t * t * t * (t * (t * 6 - 15) + 10); }
 double lerp(double t, double a, double b) { return a + t * (b - a); }
 
 // Dot of the offset with one of 12 cube-edge directions (Perlin 2002, sect. 4), chosen by the low
-// four bits of the hash (the 4 extra codes repeat directions to keep the choice a bit mask).
-double grad(int hash, double x, double y, double z) {
-  const int h = hash & 15;
-  const double u = h < 8 ? x : y;
-  const double v = h < 4 ? y : (h == 12 || h == 14 ? x : z);
-  return ((h & 1) == 0 ? u : -u) + ((h & 2) == 0 ? v : -v);
-}
+// four bits of the hash (core/math/perlin_gradient.h).
+double grad(int hash, double x, double y, double z) { return perlin_gradient_dot(static_cast<unsigned>(hash), x, y, z); }
 
 // Integer lattice cell and fraction of a coordinate; the cell wraps at 256, the period of the table.
 int lattice(double x, double& fraction) {
