@@ -51,6 +51,29 @@ def test_object_settings_defaults():
     assert len(settings.currents) == 0
 
 
+def test_removing_a_list_item_keeps_the_selection_on_its_neighbour():
+    obj = ct.torus()
+    settings = obj.corrode
+    for items, index, add, remove in (("currents", "active_current", bpy.ops.corrode.current_add, bpy.ops.corrode.current_remove),
+                                      ("partners", "active_partner", bpy.ops.corrode.partner_add, bpy.ops.corrode.partner_remove)):
+        for _ in range(3):
+            add()
+        collection = getattr(settings, items)
+        assert len(collection) == 3 and getattr(settings, index) == 2, (items, len(collection))
+        setattr(settings, index, 1)
+        if items == "currents":
+            names = [c.name for c in collection]
+        remove()  # the middle one: the one after it moves up and stays selected
+        assert len(collection) == 2 and getattr(settings, index) == 1, (items, getattr(settings, index))
+        if items == "currents":
+            assert [c.name for c in collection] == [names[0], names[2]], [c.name for c in collection]
+        remove()  # the last one: the selection falls back to the one before
+        assert len(collection) == 1 and getattr(settings, index) == 0
+        remove()
+        assert len(collection) == 0 and getattr(settings, index) == 0
+        assert not remove.poll(), f"{items}: removing from an empty list should not be offered"
+
+
 def test_disable_and_enable_again():
     name = ct.module_name()
     addon_utils.disable(name, default_set=False)

@@ -7,7 +7,7 @@ from bpy.props import EnumProperty
 from bpy.types import Operator
 
 from .atmospheric_properties import MASK_GROUPS
-from .operator_base import mesh_poll, target_object
+from .operator_base import mesh_poll, remove_active_item, target_object
 
 
 def atmospheric_summary(report):
@@ -51,10 +51,7 @@ class CORRODE_OT_partner_remove(Operator):
         return mesh_poll(context) and len(target_object(context).corrode.partners) > 0
 
     def execute(self, context):
-        settings = target_object(context).corrode
-        index = min(settings.active_partner, len(settings.partners) - 1)
-        settings.partners.remove(index)
-        settings.active_partner = max(0, min(index, len(settings.partners) - 1))
+        remove_active_item(target_object(context).corrode, "partners", "active_partner")
         return {'FINISHED'}
 
 

@@ -24,6 +24,15 @@ def mesh_poll(context):
     return obj is not None and obj.type == 'MESH'
 
 
+def remove_active_item(settings, items_name, index_name):
+    """Remove the selected item of one of the object's lists (currents, partners) and keep the
+    selection on its neighbour."""
+    items = getattr(settings, items_name)
+    index = min(getattr(settings, index_name), len(items) - 1)
+    items.remove(index)
+    setattr(settings, index_name, max(0, min(index, len(items) - 1)))
+
+
 def conclude(operator, context, run, what):
     """Report a finished run and write it; returns the operator's result set, or None when the
     run was written (the caller then reports what it wrote)."""

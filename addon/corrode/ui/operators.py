@@ -13,7 +13,7 @@ from bpy.types import Operator
 
 from . import operator_base
 from .atmospheric_operators import atmospheric_summary
-from .operator_base import RunOperator, mesh_poll, target_object
+from .operator_base import RunOperator, mesh_poll, remove_active_item, target_object
 
 # Kept importable from here: tests/blender/ui/ui_test.py polls operators.active_runs, batch.py
 # imports operators.atmospheric_summary (the same list and function as their home modules').
@@ -147,10 +147,7 @@ class CORRODE_OT_current_remove(Operator):
         return mesh_poll(context) and len(target_object(context).corrode.currents) > 0
 
     def execute(self, context):
-        settings = target_object(context).corrode
-        index = min(settings.active_current, len(settings.currents) - 1)
-        settings.currents.remove(index)
-        settings.active_current = max(0, min(index, len(settings.currents) - 1))
+        remove_active_item(target_object(context).corrode, "currents", "active_current")
         return {'FINISHED'}
 
 
