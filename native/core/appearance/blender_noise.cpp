@@ -11,6 +11,9 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "core/math/perlin_gradient.h"
 
@@ -51,8 +54,27 @@ inline float wrap(float x) {
   return std::fmod(x, 100000.0f) + (std::fabs(x) >= 1000000.0f ? 0.5f : 0.0f);
 }
 
+// The corner gradients of the lattice cell (X, Y, Z) into `cell`, unless it holds them already.
+void visit_cell(std::int32_t X, std::int32_t Y, std::int32_t Z, NoiseTexture::LatticeCell& cell) {
+  if (cell.valid && X == cell.x && Y == cell.y && Z == cell.z) return;
+  const std::uint32_t ux = static_cast<std::uint32_t>(X), uy = static_cast<std::uint32_t>(Y),
+                      uz = static_cast<std::uint32_t>(Z);
+  for (std::uint32_t c = 0; c < 8; ++c) {
+    const PerlinGradient& d = kPerlinGradients[hash_lattice(ux + (c & 1u), uy + ((c >> 1) & 1u), uz + (c >> 2)) & 15u];
+    cell.gx[c] = d.x;
+    cell.gy[c] = d.y;
+    cell.gz[c] = d.z;
+  }
+  cell.x = X;
+  cell.y = Y;
+  cell.z = Z;
+  cell.valid = true;
+}
+
 // Signed Perlin noise in about [-1, 1] (perlin_3d scaled by noise_scale3).
-float signed_noise(float x, float y, float z, bool wrap_coordinates, NoiseTexture::LatticeCell& cell) {
+// Inlined into the octave loop so the octaves, each a long chain of dependent steps, overlap.
+[[gnu::always_inline]] inline float signed_noise(float x, float y, float z, bool wrap_coordinates,
+                                                 NoiseTexture::LatticeCell& cell) {
   if (wrap_coordinates) {
     x = wrap(x);
     y = wrap(y);
@@ -62,23 +84,34 @@ float signed_noise(float x, float y, float z, bool wrap_coordinates, NoiseTextur
   const float fx = cell_and_fraction(x, X);
   const float fy = cell_and_fraction(y, Y);
   const float fz = cell_and_fraction(z, Z);
-  if (!cell.valid || X != cell.x || Y != cell.y || Z != cell.z) {
-    const std::uint32_t ux = static_cast<std::uint32_t>(X), uy = static_cast<std::uint32_t>(Y),
-                        uz = static_cast<std::uint32_t>(Z);
-    for (std::uint32_t c = 0; c < 8; ++c) cell.h[c] = hash_lattice(ux + (c & 1u), uy + ((c >> 1) & 1u), uz + (c >> 2));
-    cell.x = X;
-    cell.y = Y;
-    cell.z = Z;
-    cell.valid = true;
-  }
-  const float gx[2] = {fx, fx - 1.0f}, gy[2] = {fy, fy - 1.0f}, gz[2] = {fz, fz - 1.0f};
-  float g[8];
-#pragma GCC unroll 8
-  for (std::uint32_t c = 0; c < 8; ++c) g[c] = perlin_gradient_dot(cell.h[c], gx[c & 1u], gy[(c >> 1) & 1u], gz[c >> 2]);
+  visit_cell(X, Y, Z, cell);
   const float u = fade(fx), v = fade(fy), w = fade(fz);
   const float u1 = 1.0f - u, v1 = 1.0f - v, w1 = 1.0f - w;
+#if defined(__SSE2__)
+  // The same products and sums as the scalar lines below, in the same order, four corners at a
+  // time: g = (gx dx + gy dy) + gz dz per corner, then the pairs along x, y and z.
+  const __m128 dx = _mm_setr_ps(fx, fx - 1.0f, fx, fx - 1.0f), dy = _mm_setr_ps(fy, fy, fy - 1.0f, fy - 1.0f);
+  const __m128 g_near = _mm_add_ps(_mm_add_ps(_mm_mul_ps(_mm_load_ps(cell.gx), dx), _mm_mul_ps(_mm_load_ps(cell.gy), dy)),
+                                   _mm_mul_ps(_mm_load_ps(cell.gz), _mm_set1_ps(fz)));
+  const __m128 g_far = _mm_add_ps(_mm_add_ps(_mm_mul_ps(_mm_load_ps(cell.gx + 4), dx), _mm_mul_ps(_mm_load_ps(cell.gy + 4), dy)),
+                                  _mm_mul_ps(_mm_load_ps(cell.gz + 4), _mm_set1_ps(fz - 1.0f)));
+  const __m128 along_u = _mm_setr_ps(u1, u, u1, u);
+  const __m128 p_near = _mm_mul_ps(g_near, along_u), p_far = _mm_mul_ps(g_far, along_u);
+  // (g0 u1 + g1 u, g2 u1 + g3 u, g4 u1 + g5 u, g6 u1 + g7 u)
+  const __m128 x_lerp = _mm_add_ps(_mm_shuffle_ps(p_near, p_far, _MM_SHUFFLE(2, 0, 2, 0)),
+                                   _mm_shuffle_ps(p_near, p_far, _MM_SHUFFLE(3, 1, 3, 1)));
+  alignas(16) float b[4];
+  _mm_store_ps(b, _mm_mul_ps(x_lerp, _mm_setr_ps(v1, v, v1, v)));
+  const float r = w1 * (b[0] + b[1]) + w * (b[2] + b[3]);
+#else
+  float g[8];
+  for (std::uint32_t c = 0; c < 8; ++c) {
+    const float ox = c & 1u ? fx - 1.0f : fx, oy = c & 2u ? fy - 1.0f : fy, oz = c & 4u ? fz - 1.0f : fz;
+    g[c] = cell.gx[c] * ox + cell.gy[c] * oy + cell.gz[c] * oz;
+  }
   const float r = w1 * (v1 * (g[0] * u1 + g[1] * u) + v * (g[2] * u1 + g[3] * u)) +
                   w * (v1 * (g[4] * u1 + g[5] * u) + v * (g[6] * u1 + g[7] * u));
+#endif
   return std::isfinite(r) ? 0.9820f * r : 0.0f;
 }
 

@@ -39,11 +39,12 @@ class NoiseTexture {
   explicit NoiseTexture(const NoiseTextureSettings& settings);
   double fac(const Vec3& position);
 
-  // The 8 corner hashes of the lattice cell an octave last visited.
+  // The gradients at the 8 corners of the lattice cell an octave last visited (corner c is
+  // (x + (c & 1), y + (c >> 1 & 1), z + (c >> 2))), by component so four corners load at once.
   struct LatticeCell {
     std::int32_t x = 0, y = 0, z = 0;
     bool valid = false;
-    std::uint32_t h[8];  // written before valid is set
+    alignas(16) float gx[8], gy[8], gz[8];  // written before valid is set
   };
 
  private:
