@@ -32,10 +32,7 @@ TendencyFeedback::TendencyFeedback(std::span<const Vec3> positions,
                                    std::span<const std::size_t> neighbour_start,
                                    std::span<const std::uint32_t> neighbour_index,
                                    const FeedbackSettings& settings)
-    : positions_(positions.begin(), positions.end()),
-      start_(neighbour_start.begin(), neighbour_start.end()),
-      index_(neighbour_index.begin(), neighbour_index.end()),
-      settings_(settings) {
+    : positions_(positions), start_(neighbour_start), index_(neighbour_index), settings_(settings) {
   const std::size_t n = positions_.size();
   if (start_.size() != n + 1 || start_.front() != 0 || start_.back() != index_.size())
     throw InvalidInput("tendency feedback: neighbour rows do not match the node count");
@@ -53,16 +50,23 @@ TendencyFeedback::TendencyFeedback(std::span<const Vec3> positions,
   reset();
 }
 
+TendencyFeedback::TendencyFeedback(OwnedGraph graph, const FeedbackSettings& settings)
+    : TendencyFeedback(graph.positions, graph.start, graph.index, settings) {
+  // Moving a vector keeps its buffer, so the spans set above stay valid.
+  owned_ = std::move(graph);
+}
+
 TendencyFeedback TendencyFeedback::for_mesh(const SurfaceMesh& mesh,
                                             const FeedbackSettings& settings) {
-  std::vector<std::size_t> start(mesh.vertex_count() + 1, 0);
-  std::vector<std::uint32_t> index;
+  OwnedGraph graph;
+  graph.positions = mesh.positions();
+  graph.start.assign(mesh.vertex_count() + 1, 0);
   for (std::size_t v = 0; v < mesh.vertex_count(); ++v) {
     const auto row = mesh.vertex_neighbours(v);
-    index.insert(index.end(), row.begin(), row.end());
-    start[v + 1] = index.size();
+    graph.index.insert(graph.index.end(), row.begin(), row.end());
+    graph.start[v + 1] = graph.index.size();
   }
-  return TendencyFeedback(mesh.positions(), start, index, settings);
+  return TendencyFeedback(std::move(graph), settings);
 }
 
 void TendencyFeedback::reset() {
@@ -112,8 +116,10 @@ void TendencyFeedback::apply(std::span<const RustEvent> events) {
   std::sort(sorted.begin(), sorted.end(), [](const RustEvent& a, const RustEvent& b) {
     return a.type != b.type ? a.type < b.type : a.node < b.node;
   });
-  // Each event's neighbourhood is independent: compute them in parallel, sum in sorted order.
-  std::vector<std::vector<Contribution>> parts(sorted.size());
+  // Each event's neighbourhood is independent: compute them in parallel, sum in sorted order. A
+  // batch of events at a time, so only a batch's neighbourhoods are held.
+  constexpr std::size_t kBatch = 256;
+  std::vector<std::vector<Contribution>> parts(std::min(kBatch, sorted.size()));
   struct Workspace {
     std::vector<double> distance;
     std::vector<std::uint32_t> touched;
@@ -122,13 +128,16 @@ void TendencyFeedback::apply(std::span<const RustEvent> events) {
   tbb::enumerable_thread_specific<Workspace> workspaces([n] {
     return Workspace{std::vector<double>(n, std::numeric_limits<double>::infinity()), {}};
   });
-  tbb::parallel_for(std::size_t{0}, sorted.size(), [&](std::size_t i) {
-    auto& ws = workspaces.local();
-    contributions(sorted[i], parts[i], ws.distance, ws.touched);
-  });
-  for (std::size_t i = 0; i < sorted.size(); ++i) {
-    auto& field = reduction_[static_cast<std::size_t>(sorted[i].type) - 1];
-    for (const auto& c : parts[i]) field[c.node] += c.amount;
+  for (std::size_t first = 0; first < sorted.size(); first += kBatch) {
+    const std::size_t count = std::min(kBatch, sorted.size() - first);
+    tbb::parallel_for(std::size_t{0}, count, [&](std::size_t i) {
+      auto& ws = workspaces.local();
+      contributions(sorted[first + i], parts[i], ws.distance, ws.touched);
+    });
+    for (std::size_t i = 0; i < count; ++i) {
+      auto& field = reduction_[static_cast<std::size_t>(sorted[first + i].type) - 1];
+      for (const auto& c : parts[i]) field[c.node] += c.amount;
+    }
   }
 }
 

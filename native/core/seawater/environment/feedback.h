@@ -50,12 +50,20 @@ double feedback_falloff(double x);
 class TendencyFeedback {
  public:
   // The graph as compressed rows: node positions (metres), and for node i its neighbours
-  // neighbour_index[neighbour_start[i] .. neighbour_start[i + 1]). Copied. Throws InvalidInput
-  // on malformed rows, out-of-range neighbours, or non-positive or non-finite settings.
+  // neighbour_index[neighbour_start[i] .. neighbour_start[i + 1]). Not copied: the three arrays
+  // must outlive the feedback (the graph is the largest thing a run holds; a copy would double
+  // it). Throws InvalidInput on malformed rows, out-of-range neighbours, or non-positive or
+  // non-finite settings.
   TendencyFeedback(std::span<const Vec3> positions, std::span<const std::size_t> neighbour_start,
                    std::span<const std::uint32_t> neighbour_index, const FeedbackSettings& settings);
-  // Over a mesh's vertices and edges.
+  // Over a mesh's vertices and edges (a copy of them, which the feedback owns).
   static TendencyFeedback for_mesh(const SurfaceMesh& mesh, const FeedbackSettings& settings);
+
+  // The spans point into the arrays given or owned; a copy would point into the original's.
+  TendencyFeedback(const TendencyFeedback&) = delete;
+  TendencyFeedback& operator=(const TendencyFeedback&) = delete;
+  TendencyFeedback(TendencyFeedback&&) = default;
+  TendencyFeedback& operator=(TendencyFeedback&&) = default;
 
   std::size_t node_count() const { return positions_.size(); }
   const FeedbackSettings& settings() const { return settings_; }
@@ -89,9 +97,18 @@ class TendencyFeedback {
   void contributions(const RustEvent& event, std::vector<Contribution>& out,
                      std::vector<double>& distance, std::vector<std::uint32_t>& touched) const;
 
-  std::vector<Vec3> positions_;
-  std::vector<std::size_t> start_;
-  std::vector<std::uint32_t> index_;
+  // A mesh's graph made by for_mesh; empty when the caller keeps the graph.
+  struct OwnedGraph {
+    std::vector<Vec3> positions;
+    std::vector<std::size_t> start;
+    std::vector<std::uint32_t> index;
+  };
+  TendencyFeedback(OwnedGraph graph, const FeedbackSettings& settings);
+
+  OwnedGraph owned_;
+  std::span<const Vec3> positions_;
+  std::span<const std::size_t> start_;
+  std::span<const std::uint32_t> index_;
   FeedbackSettings settings_;
   std::array<std::vector<double>, kRustTypeCount> reduction_;
 };

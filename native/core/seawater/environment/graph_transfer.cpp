@@ -2,6 +2,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -28,12 +29,32 @@ NodeToVertexTransfer::NodeToVertexTransfer(const SurfaceMesh& mesh, const Surfac
 
   const std::size_t nv = mesh.vertex_count();
   nearest_.assign(nv, 0);
-  std::vector<std::vector<std::pair<std::uint32_t, float>>> rows(nv);
-  tbb::parallel_for(std::size_t{0}, nv, [&](std::size_t v) {
-    const Vec3& p = mesh.position(v);
-    const Vec3& n = mesh.vertex_normal(v);
-    const bool has_normal = length_squared(n) > 0;
-    auto same_side = [&](std::uint32_t i) { return !has_normal || dot(n, normals[i]) > min_dot; };
+  // Each vertex's smooth row is found twice, once to count it and once to fill it in place, so
+  // the rows are never held apart from the compressed arrays.
+  const auto for_each_vertex = [&](auto&& visit) {
+    tbb::parallel_for(std::size_t{0}, nv, [&](std::size_t v) {
+      const Vec3& p = mesh.position(v);
+      const Vec3& n = mesh.vertex_normal(v);
+      const bool has_normal = length_squared(n) > 0;
+      const auto same_side = [&](std::uint32_t i) { return !has_normal || dot(n, normals[i]) > min_dot; };
+      // Calls add(node, weight) for the row's nodes in a fixed order; returns their count.
+      const auto smooth_row = [&](auto&& add) {
+        std::size_t count = 0;
+        grid.for_each_near(p, radius, [&](std::uint32_t i) {
+          if (!same_side(i)) return;
+          const double x = length(positions[i] - p) / radius;
+          if (x >= 1) return;
+          add(i, (1 - x * x) * (1 - x * x));
+          ++count;
+        });
+        return count;
+      };
+      visit(v, p, same_side, smooth_row);
+    });
+  };
+
+  start_.assign(nv + 1, 0);
+  for_each_vertex([&](std::size_t v, const Vec3& p, const auto& same_side, const auto& smooth_row) {
     // Nearest same-side node, widening the search until one is found (ties: lower index).
     auto nearest_within = [&](double r, bool side) {
       double best = std::numeric_limits<double>::infinity();
@@ -53,32 +74,27 @@ NodeToVertexTransfer::NodeToVertexTransfer(const SurfaceMesh& mesh, const Surfac
       best = nearest_within(r, true);
     if (best == std::numeric_limits<std::uint32_t>::max()) best = nearest_within(far, false);
     nearest_[v] = best;
-
-    auto& row = rows[v];
-    double total = 0;
-    grid.for_each_near(p, radius, [&](std::uint32_t i) {
-      if (!same_side(i)) return;
-      const double x = length(positions[i] - p) / radius;
-      if (x >= 1) return;
-      const double w = (1 - x * x) * (1 - x * x);
-      row.push_back({i, static_cast<float>(w)});
-      total += w;
-    });
-    if (row.empty()) {
-      row.push_back({best, 1.f});
-    } else {
-      for (auto& [i, w] : row) w = static_cast<float>(w / total);
-    }
+    start_[v + 1] = std::max<std::size_t>(1, smooth_row([](std::uint32_t, double) {}));
   });
-  start_.assign(nv + 1, 0);
-  for (std::size_t v = 0; v < nv; ++v) start_[v + 1] = start_[v] + rows[v].size();
+  for (std::size_t v = 0; v < nv; ++v) start_[v + 1] += start_[v];
   node_.resize(start_[nv]);
   weight_.resize(start_[nv]);
-  for (std::size_t v = 0; v < nv; ++v)
-    for (std::size_t k = 0; k < rows[v].size(); ++k) {
-      node_[start_[v] + k] = rows[v][k].first;
-      weight_[start_[v] + k] = rows[v][k].second;
+  for_each_vertex([&](std::size_t v, const Vec3&, const auto&, const auto& smooth_row) {
+    std::size_t at = start_[v];
+    double total = 0;
+    const std::size_t count = smooth_row([&](std::uint32_t i, double w) {
+      node_[at] = i;
+      weight_[at++] = static_cast<float>(w);
+      total += w;
+    });
+    if (count == 0) {
+      node_[at] = nearest_[v];
+      weight_[at] = 1.f;
+    } else {
+      for (std::size_t k = start_[v]; k < start_[v + 1]; ++k)
+        weight_[k] = static_cast<float>(weight_[k] / total);
     }
+  });
 }
 
 std::vector<float> NodeToVertexTransfer::smooth(std::span<const float> node_values) const {

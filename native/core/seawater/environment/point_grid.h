@@ -1,7 +1,9 @@
 // A uniform grid of cells over a bounding box for radius queries among points on a surface, with
 // points inserted one at a time (dart throwing accepts samples while it queries). Cells are at
 // least `cell` wide and grow when the box would need more than `max_cells` of them, so memory
-// stays bounded for long thin objects; queries stay exact either way.
+// stays bounded for long thin objects; queries stay exact either way. A surface passes through few
+// of the cells, so their list heads are stored in blocks of 4^3 cells made only where a point
+// falls: memory follows the points, not the box's volume.
 #pragma once
 
 #include <algorithm>
@@ -27,15 +29,16 @@ class PointGrid {
       if (cells <= static_cast<double>(max_cells)) break;
       cell_ *= 1.25;
     }
-    head_.assign(static_cast<std::size_t>(dims_[0] * dims_[1] * dims_[2]), -1);
+    for (int a = 0; a < 3; ++a) block_dims_[a] = (dims_[a] + kBlock - 1) / kBlock;
+    block_.assign(static_cast<std::size_t>(block_dims_[0] * block_dims_[1] * block_dims_[2]), -1);
   }
 
   // Adds point `id` at p (ids may repeat or come in any order).
   void insert(std::uint32_t id, const Vec3& p) {
-    const std::size_t c = cell_index(coord(p, 0), coord(p, 1), coord(p, 2));
+    std::int32_t& head = head_for_insert(coord(p, 0), coord(p, 1), coord(p, 2));
     ids_.push_back(id);
-    next_.push_back(head_[c]);
-    head_[c] = static_cast<std::int32_t>(ids_.size() - 1);
+    next_.push_back(head);
+    head = static_cast<std::int32_t>(ids_.size() - 1);
   }
 
   // Calls f(id) for every inserted point in the cells overlapping the cube of half-side radius
@@ -50,7 +53,7 @@ class PointGrid {
     for (std::int64_t z = from[2]; z <= to[2]; ++z)
       for (std::int64_t y = from[1]; y <= to[1]; ++y)
         for (std::int64_t x = from[0]; x <= to[0]; ++x)
-          for (std::int32_t s = head_[cell_index(x, y, z)]; s >= 0; s = next_[static_cast<std::size_t>(s)])
+          for (std::int32_t s = head_at(x, y, z); s >= 0; s = next_[static_cast<std::size_t>(s)])
             f(ids_[static_cast<std::size_t>(s)]);
   }
 
@@ -61,14 +64,34 @@ class PointGrid {
   std::int64_t coord(const Vec3& p, int a) const {
     return clamp_cell(static_cast<std::int64_t>(std::floor((p[a] - lo_[a]) / cell_)), a);
   }
-  std::size_t cell_index(std::int64_t x, std::int64_t y, std::int64_t z) const {
-    return static_cast<std::size_t>((z * dims_[1] + y) * dims_[0] + x);
+  static constexpr std::int64_t kBlock = 4;  // cells per block edge
+  static constexpr std::size_t kBlockCells = kBlock * kBlock * kBlock;
+  std::size_t block_index(std::int64_t x, std::int64_t y, std::int64_t z) const {
+    return static_cast<std::size_t>(((z / kBlock) * block_dims_[1] + y / kBlock) * block_dims_[0] + x / kBlock);
+  }
+  static std::size_t in_block(std::int64_t x, std::int64_t y, std::int64_t z) {
+    return static_cast<std::size_t>(((z % kBlock) * kBlock + y % kBlock) * kBlock + x % kBlock);
+  }
+  // The first point of cell (x, y, z) in its list, -1 for none.
+  std::int32_t head_at(std::int64_t x, std::int64_t y, std::int64_t z) const {
+    const std::int32_t b = block_[block_index(x, y, z)];
+    return b < 0 ? -1 : heads_[static_cast<std::size_t>(b) * kBlockCells + in_block(x, y, z)];
+  }
+  std::int32_t& head_for_insert(std::int64_t x, std::int64_t y, std::int64_t z) {
+    std::int32_t& b = block_[block_index(x, y, z)];
+    if (b < 0) {
+      b = static_cast<std::int32_t>(heads_.size() / kBlockCells);
+      heads_.resize(heads_.size() + kBlockCells, -1);
+    }
+    return heads_[static_cast<std::size_t>(b) * kBlockCells + in_block(x, y, z)];
   }
 
   Vec3 lo_;
   double cell_;
   std::int64_t dims_[3] = {1, 1, 1};
-  std::vector<std::int32_t> head_;
+  std::int64_t block_dims_[3] = {1, 1, 1};
+  std::vector<std::int32_t> block_;  // per block: its number in heads_, -1 until a point falls in it
+  std::vector<std::int32_t> heads_;  // kBlockCells list heads per block made
   std::vector<std::int32_t> next_;
   std::vector<std::uint32_t> ids_;
 };

@@ -8,6 +8,7 @@
 #include <string>
 #include <utility>
 
+#include "core/seawater/environment/candidate_order.h"
 #include "core/seawater/environment/point_grid.h"
 #include "core/util/errors.h"
 #include "core/util/random.h"
@@ -19,7 +20,7 @@ constexpr std::uint64_t kCountStream = 0x67a9c0u;   // rounding of each triangle
 constexpr std::uint64_t kPointStream = 0x67a9c1u;   // candidate positions, per triangle
 constexpr std::uint64_t kOrderStream = 0x67a9c2u;   // candidate visiting order
 constexpr double kFallbackRadius = 2.5;             // x h, for nodes left without edges
-constexpr double kMaxCandidates = 64e6;             // memory guard (about 1 GB of candidates)
+constexpr double kMaxCandidates = 64e6;             // work guard (64 MB of them held at once)
 
 void check_settings(const SurfaceGraphSettings& s) {
   auto require = [](bool ok, const char* what) {
@@ -75,24 +76,11 @@ void SurfaceGraph::sample(const SurfaceMesh& mesh) {
     offset[t + 1] = static_cast<std::size_t>(std::floor(expected + u));
   });
   for (std::size_t t = 0; t < tri_count; ++t) offset[t + 1] += offset[t];
-  const std::size_t candidate_count = offset[tri_count];
 
-  // A candidate is its key, its index and its triangle (16 bytes, the same order as sorting
-  // (key, index)); its point is drawn again from the triangle's stream when it is visited, so
-  // the candidates' memory is a quarter of what storing the points would take.
-  struct Candidate {
-    std::uint64_t key;
-    std::uint32_t index, triangle;
-    bool operator<(const Candidate& o) const { return key != o.key ? key < o.key : index < o.index; }
-  };
-  std::vector<Candidate> order(candidate_count);
-  tbb::parallel_for(std::size_t{0}, tri_count, [&](std::size_t t) {
-    for (std::size_t k = offset[t]; k < offset[t + 1]; ++k)
-      order[k] = {hash_combine(settings_.seed, kOrderStream, k), static_cast<std::uint32_t>(k), static_cast<std::uint32_t>(t)};
-  });
-  std::sort(order.begin(), order.end());
-  // The k-th candidate's point: the (k - offset[t])-th pair of its triangle's uniforms.
-  const auto point_of = [&](const Candidate& c, double& r1, double& r2) {
+  // A candidate is its key, its index and its triangle (16 bytes); its point is drawn again from
+  // the triangle's stream when it is visited, and the candidates are made a key range at a time
+  // (candidate_order.h), so only a slice of them is ever held. The k-th candidate's point: the (k - offset[t])-th pair of its triangle's uniforms.
+  const auto point_of = [&](const SampleCandidate& c, double& r1, double& r2) {
     const Triangle& tri = mesh.triangle(c.triangle);
     const Vec3& a = mesh.position(tri[0]);
     const Vec3& b = mesh.position(tri[1]);
@@ -112,7 +100,8 @@ void SurfaceGraph::sample(const SurfaceMesh& mesh) {
   const Vec3 pad(spacing_, spacing_, spacing_);
   PointGrid grid(mesh.bounds_min() - pad, mesh.bounds_max() + pad, spacing_);
   const double h2 = spacing_ * spacing_;
-  for (const Candidate& cand : order) {
+  const auto key = [&](std::size_t k) { return hash_combine(settings_.seed, kOrderStream, k); };
+  visit_candidates_in_key_order(offset, key, [&](const SampleCandidate& cand) {
     double b1 = 0, b2 = 0;
     const Vec3 position = point_of(cand, b1, b2);
     const Vec3& n = mesh.triangle_normal(cand.triangle);
@@ -123,14 +112,19 @@ void SurfaceGraph::sample(const SurfaceMesh& mesh) {
           surface_samples_linked(position, n, positions_[s], normals_[s], settings_))
         blocked = true;
     });
-    if (blocked) continue;
+    if (blocked) return;
     const auto id = static_cast<std::uint32_t>(positions_.size());
     positions_.push_back(position);
     normals_.push_back(n);
     triangles_.push_back(cand.triangle);
     barycentric_.push_back({1 - b1 - b2, b1, b2});
     grid.insert(id, position);
-  }
+  });
+  // The node arrays grew by doubling; they live as long as the graph.
+  positions_.shrink_to_fit();
+  normals_.shrink_to_fit();
+  triangles_.shrink_to_fit();
+  barycentric_.shrink_to_fit();
 }
 
 void SurfaceGraph::connect(const Vec3& lo, const Vec3& hi) {

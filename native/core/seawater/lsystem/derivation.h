@@ -73,7 +73,8 @@ void answer_queries(ModuleString& string, const QueryFunction& query);
 Derivation derive(const ModuleString& string, const Parameters& parameters,
                   const TakenFunction& taken = {});
 
-// answer_queries then derive.
+// answer_queries then derive; the old string's memory goes from its front as the new string is
+// built, so a step holds little more than one string.
 Derivation step(ModuleString string, const Parameters& parameters, const QueryFunction& query,
                 const TakenFunction& taken = {});
 

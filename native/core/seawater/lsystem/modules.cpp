@@ -60,7 +60,6 @@ std::string to_string(const ModuleString& string) {
 
 ModuleString axiom(const std::vector<VertexId>& seeds, const Parameters& parameters) {
   ModuleString s;
-  s.reserve(2 * seeds.size());
   for (VertexId v : seeds) {
     s.emplace_back(Query{});
     s.emplace_back(Apex{v, parameters.L1, 0});

@@ -12,14 +12,14 @@
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <string>
 #include <variant>
 #include <vector>
 
-namespace corrode::lsystem {
+#include "core/seawater/lsystem/candidate_list.h"
 
-// A graph node of the surface: a mesh vertex index.
-using VertexId = std::uint32_t;
+namespace corrode::lsystem {
 
 // "#define P 10": the increment of t per torpid episode. Must exceed the largest type code (6).
 inline constexpr int kP = 10;
@@ -73,7 +73,7 @@ struct Parameters {
 // tendency, highest first; n = their count, 0 (nothing suitable now) or -1 (no room in the layer);
 // c = the upper-layer type to trigger (3..6) or 0; for a seed, its oxide (1 or 2).
 struct Query {
-  std::vector<VertexId> candidates;  // M
+  CandidateList candidates;  // M
   int n = 0;
   int c = 0;
   bool operator==(const Query&) const = default;
@@ -105,7 +105,9 @@ using Module = std::variant<Query, Apex, Rust, Bud>;
 
 // The module string in order. Every apex made by a production is preceded by its fresh Q, as in
 // the paper's successors; the context-sensitive productions p1-p12 read the Q just left of an A.
-using ModuleString = std::vector<Module>;
+// A deque: it grows without copying itself, and a derivation step can give up the old string
+// from its front while it builds the new one (derivation.h).
+using ModuleString = std::deque<Module>;
 
 // The paper's notation, e.g. "Q([4,7],2,0)", "A(3,79,2)", "B(1,78,6,5)"; a string joins modules
 // with spaces. For test messages and logs.

@@ -14,8 +14,10 @@
 #include "core/seawater/environment/surface_graph.h"
 #include "core/seawater/lsystem/derivation.h"
 #include "core/seawater/query/seawater_query.h"
+#include "core/seawater/simulation/current_tendencies.h"
 #include "core/util/errors.h"
 #include "core/util/random.h"
+#include "core/util/release_storage.h"
 
 namespace corrode {
 
@@ -48,15 +50,6 @@ void validate(const SeawaterSettings& s) {
   require(std::isfinite(s.crack_trigger_deviations), "crack_trigger_deviations must be finite");
   for (const auto& row : s.weights)
     for (double w : row) require(std::isfinite(w), "weights must be finite");
-}
-
-// Each tendency of one current's fields, at the graph's nodes.
-TypeArrays node_tendencies(const SurfaceMesh& mesh, const SurfaceGraph& graph, const EnvironmentFields& fields,
-                           std::size_t current_row, const TendencyWeights& weights) {
-  const auto per_vertex = compute_tendencies(normalise_factors(fields, current_row), weights);
-  TypeArrays out;
-  for (std::size_t t = 0; t < kRustTypeCount; ++t) out[t] = graph.vertices_to_nodes(mesh, per_vertex[t]);
-  return out;
 }
 
 // Density of rust t where it formed: its tendency relative to the distribution's range ("the
@@ -160,7 +153,8 @@ SeawaterResult simulate_seawater(const SurfaceMesh& mesh, const std::vector<Surf
     fields_span.report(f);
     return true;
   });
-  const EnvironmentFields fields = compute_environment_fields(mesh, occluders, field_settings, fields_progress);
+  // The fields are read only to make the tendencies below; they are freed once those exist.
+  EnvironmentFields fields = compute_environment_fields(mesh, occluders, field_settings, fields_progress);
 
   progress.report(0.5, "surface graph");
   SurfaceGraphSettings graph_settings;
@@ -172,138 +166,151 @@ SeawaterResult simulate_seawater(const SurfaceMesh& mesh, const std::vector<Surf
     throw InvalidInput("seawater: spacing " + std::to_string(h) +
                        " m is too coarse for this mesh: the surface graph has no nodes");
 
-  // The tendencies under each current (sect. 4.2: recomputed when the current changes; they
-  // differ only by the current term, so each is computed once).
-  const std::size_t current_count = std::max<std::size_t>(1, fields.current.size());
-  std::vector<TypeArrays> base(current_count);
-  for (std::size_t c = 0; c < current_count; ++c) base[c] = node_tendencies(mesh, graph, fields, c, settings.weights);
-  const CurrentSchedule schedule =
-      settings.steady_current >= 0 ? CurrentSchedule::steady(current_count, static_cast<std::size_t>(settings.steady_current))
-                                   : CurrentSchedule::swing(current_count, static_cast<std::size_t>(settings.steps_per_current));
-
-  lsystem::Parameters parameters;
-  parameters.L1 = settings.L1;
-  parameters.T1 = settings.T1 < 0 ? settings.T1 : -static_cast<int>(default_torpid_steps(schedule));
-  parameters.T2 = settings.T2;
-  parameters.T3 = settings.T3;
-  parameters.m = settings.m;
-  parameters.crack_lifespan = settings.crack_lifespan;
-  parameters.validate();
-
-  TendencyFeedback feedback(graph.positions(), graph.neighbour_start(), graph.neighbour_index(),
-                            FeedbackSettings::uniform(settings.feedback_strength,
-                                                      settings.feedback_radius > 0 ? settings.feedback_radius : 3 * h));
-
-  // The axiom: seeds among the nodes where the first layer is likely (sect. 5).
-  const std::size_t first = schedule.current_at(1);
-  SeedThreshold threshold;
-  threshold.value = settings.seed_quantile;
-  const auto first_layer = first_layer_tendency(base[first][0], base[first][1]);
-  const auto seeds =
-      settings.seeds_by_position
-          ? seeds_by_position(graph.positions(), first_layer, static_cast<std::size_t>(settings.seed_count),
-                              settings.seed_quantile, settings.seed_cell_spacings * h, settings.seed)
-          : select_seeds(first_layer, static_cast<std::size_t>(settings.seed_count), threshold, settings.seed);
-  lsystem::ModuleString string = lsystem::axiom(seeds, parameters);
-
-  const std::size_t n = graph.node_count();
-  std::array<std::vector<std::uint8_t>, seawater::kLayerCount> rusted;
-  std::array<std::vector<std::uint8_t>, seawater::kLayerCount> layer_type;  // which type holds the layer
-  for (auto& r : rusted) r.assign(n, 0);
-  for (auto& r : layer_type) r.assign(n, 0);
-  std::vector<int> first_rusted(n, -1);
-  TypeArrays tendency;
   SeawaterResult result;
-  result.graph_nodes = n;
+  result.graph_nodes = graph.node_count();
   result.spacing = h;
-  std::array<std::size_t, kRustTypeCount> rusted_count{};
-
-  seawater::Environment environment;
-  environment.graph = {graph.neighbour_start(), graph.neighbour_index()};
-  environment.tendency = &tendency;
-  environment.rusted = &rusted;
-  environment.positions = graph.positions();
-  for (int u = 3; u <= 4; ++u) environment.trigger_deviations[static_cast<std::size_t>(u - 1)] = settings.trigger_deviations;
-  environment.upper_layers_need_oxide = true;
-  environment.trigger_deviations[4] = settings.pit_trigger_deviations;
-  environment.trigger_deviations[5] = settings.crack_trigger_deviations;
-  // Where each running crack came from, so it keeps its direction (p7 follows M[0]): a crack's
-  // query at p records p for the candidates it hands on; the queries are answered in string
-  // order, so this is deterministic.
-  std::vector<std::uint32_t> crack_from(graph.node_count(), seawater::kNoNode);
-  const lsystem::QueryFunction ask = [&](const lsystem::Query& pending, const lsystem::Apex& apex) {
-    const bool crack = lsystem::rust_type(apex.t, parameters.P) == 6;
-    const bool running = pending.c > 0 || lsystem::torpid_episodes(apex.t, parameters.P) > 0;
-    const std::uint32_t from = crack && running ? crack_from[apex.p] : seawater::kNoNode;
-    seawater::QueryResult answer = seawater::query(environment, apex.p, apex.t, pending.c, parameters.P, from);
-    if (crack)
-      for (std::size_t i = 0; i < std::min<std::size_t>(2, answer.candidates.size()); ++i)
-        crack_from[answer.candidates[i]] = apex.p;
-    return lsystem::Query{std::move(answer.candidates), answer.count, answer.trigger};
-  };
-  const lsystem::TakenFunction taken = [&](lsystem::VertexId v, int layer) {
-    return rusted[static_cast<std::size_t>(layer)][v] != 0;
-  };
-
-  for (int iteration = 1; iteration <= settings.iterations; ++iteration) {
-    // The environment at the start of the step: the current in force, minus the feedback.
-    const std::size_t current = schedule.current_at(static_cast<std::size_t>(iteration));
-    for (std::size_t t = 0; t < kRustTypeCount; ++t)
-      tendency[t] = feedback.current_tendency(static_cast<RustType>(t + 1), base[current][t]);
-    environment.stats = seawater::distribution_stats(tendency);
-
-    lsystem::Derivation derived = lsystem::step(std::move(string), parameters, ask, taken);
-    string = std::move(derived.string);
-
-    // Update (sect. 3): the new rust nodes claim their layer and lower the tendencies around them.
-    std::vector<RustEvent> events;
-    for (const lsystem::Rust& r : derived.report.new_rust) {
-      const int type = lsystem::rust_type(r.t, parameters.P);
-      if (type < 1 || type > 6) continue;
-      const auto layer = static_cast<std::size_t>(lsystem::rust_layer(type));
-      if (!rusted[layer][r.p]) {
-        rusted[layer][r.p] = 1;
-        layer_type[layer][r.p] = static_cast<std::uint8_t>(type);
-        ++rusted_count[static_cast<std::size_t>(type - 1)];
-      }
-      if (first_rusted[r.p] < 0) first_rusted[r.p] = iteration;
-      events.push_back({r.p, static_cast<RustType>(type)});
-    }
-    feedback.apply(events);
-
-    SeawaterStep row;
-    for (const lsystem::Module& module : string) {
-      if (std::holds_alternative<lsystem::Apex>(module)) ++row.living_apices;
-      if (const auto* bud = std::get_if<lsystem::Bud>(&module)) (bud->d < 0 ? row.torpid_apices : row.buds) += 1;
-    }
-    row.rusted = rusted_count;
-    row.current = fields.current.empty() ? -1 : static_cast<int>(current);
-    result.history.push_back(row);
-    progress.report(0.55 + 0.4 * iteration / std::max(1, settings.iterations), "seawater steps");
-  }
-
-  // Per node: layer densities, blister heights (p21: proportional to the node's l).
-  progress.report(0.95, "transfer");
-  const std::size_t last = schedule.current_at(static_cast<std::size_t>(std::max(1, settings.iterations)));
-  const double blister_scale = settings.blister_scale > 0 ? settings.blister_scale : h / 200;
-  std::vector<float> height(n, 0.f);
-  for (const lsystem::Module& module : string)
-    if (const auto* r = std::get_if<lsystem::Rust>(&module))
-      if (lsystem::rust_type(r->t, parameters.P) == 3 && r->l > 0)
-        height[r->p] = std::max(height[r->p], static_cast<float>(r->l * blister_scale));
+  // What the run leaves per node; the run's own state (tendencies, module string, feedback) is
+  // scoped to the block below so that it is freed before the transfer's lookup grid is built.
   TypeArrays node_layer;
-  for (std::size_t t = 0; t < kRustTypeCount; ++t) {
-    const auto& base_t = base[last][t];
-    const auto [low, high] = std::minmax_element(base_t.begin(), base_t.end());
-    const auto layer = static_cast<std::size_t>(lsystem::rust_layer(static_cast<int>(t + 1)));
-    node_layer[t].assign(n, 0.f);
-    for (std::size_t v = 0; v < n; ++v)
-      if (layer_type[layer][v] == t + 1) node_layer[t][v] = density(base_t[v], *low, *high);
+  std::vector<float> height;
+  std::vector<float> node_age;
+  {
+    // The tendencies under each current (current_tendencies.h).
+    CurrentTendencies base(mesh, graph, fields, settings.weights);
+    const std::size_t current_count = base.current_count();
+    const bool has_currents = !fields.current.empty();
+    fields = EnvironmentFields{};
+    const CurrentSchedule schedule =
+        settings.steady_current >= 0 ? CurrentSchedule::steady(current_count, static_cast<std::size_t>(settings.steady_current))
+                                     : CurrentSchedule::swing(current_count, static_cast<std::size_t>(settings.steps_per_current));
+
+    lsystem::Parameters parameters;
+    parameters.L1 = settings.L1;
+    parameters.T1 = settings.T1 < 0 ? settings.T1 : -static_cast<int>(default_torpid_steps(schedule));
+    parameters.T2 = settings.T2;
+    parameters.T3 = settings.T3;
+    parameters.m = settings.m;
+    parameters.crack_lifespan = settings.crack_lifespan;
+    parameters.validate();
+
+    TendencyFeedback feedback(graph.positions(), graph.neighbour_start(), graph.neighbour_index(),
+                              FeedbackSettings::uniform(settings.feedback_strength,
+                                                        settings.feedback_radius > 0 ? settings.feedback_radius : 3 * h));
+
+    // The axiom: seeds among the nodes where the first layer is likely (sect. 5).
+    const std::size_t first = schedule.current_at(1);
+    SeedThreshold threshold;
+    threshold.value = settings.seed_quantile;
+    const auto& at_first = base.at(first);
+    const auto first_layer = first_layer_tendency(at_first[0], at_first[1]);
+    const auto seeds =
+        settings.seeds_by_position
+            ? seeds_by_position(graph.positions(), first_layer, static_cast<std::size_t>(settings.seed_count),
+                                settings.seed_quantile, settings.seed_cell_spacings * h, settings.seed)
+            : select_seeds(first_layer, static_cast<std::size_t>(settings.seed_count), threshold, settings.seed);
+    lsystem::ModuleString string = lsystem::axiom(seeds, parameters);
+
+    const std::size_t n = graph.node_count();
+    std::array<std::vector<std::uint8_t>, seawater::kLayerCount> rusted;
+    std::array<std::vector<std::uint8_t>, seawater::kLayerCount> layer_type;  // which type holds the layer
+    for (auto& r : rusted) r.assign(n, 0);
+    for (auto& r : layer_type) r.assign(n, 0);
+    std::vector<int> first_rusted(n, -1);
+    TypeArrays tendency;
+    std::array<std::size_t, kRustTypeCount> rusted_count{};
+
+    seawater::Environment environment;
+    environment.graph = {graph.neighbour_start(), graph.neighbour_index()};
+    environment.tendency = &tendency;
+    environment.rusted = &rusted;
+    environment.positions = graph.positions();
+    for (int u = 3; u <= 4; ++u) environment.trigger_deviations[static_cast<std::size_t>(u - 1)] = settings.trigger_deviations;
+    environment.upper_layers_need_oxide = true;
+    environment.trigger_deviations[4] = settings.pit_trigger_deviations;
+    environment.trigger_deviations[5] = settings.crack_trigger_deviations;
+    // Where each running crack came from, so it keeps its direction (p7 follows M[0]): a crack's
+    // query at p records p for the candidates it hands on; the queries are answered in string
+    // order, so this is deterministic.
+    std::vector<std::uint32_t> crack_from(graph.node_count(), seawater::kNoNode);
+    const lsystem::QueryFunction ask = [&](const lsystem::Query& pending, const lsystem::Apex& apex) {
+      const bool crack = lsystem::rust_type(apex.t, parameters.P) == 6;
+      const bool running = pending.c > 0 || lsystem::torpid_episodes(apex.t, parameters.P) > 0;
+      const std::uint32_t from = crack && running ? crack_from[apex.p] : seawater::kNoNode;
+      seawater::QueryResult answer = seawater::query(environment, apex.p, apex.t, pending.c, parameters.P, from);
+      if (crack)
+        for (std::size_t i = 0; i < std::min<std::size_t>(2, answer.candidates.size()); ++i)
+          crack_from[answer.candidates[i]] = apex.p;
+      return lsystem::Query{std::move(answer.candidates), answer.count, answer.trigger};
+    };
+    const lsystem::TakenFunction taken = [&](lsystem::VertexId v, int layer) {
+      return rusted[static_cast<std::size_t>(layer)][v] != 0;
+    };
+
+    for (int iteration = 1; iteration <= settings.iterations; ++iteration) {
+      // The environment at the start of the step: the current in force, minus the feedback.
+      const std::size_t current = schedule.current_at(static_cast<std::size_t>(iteration));
+      for (std::size_t t = 0; t < kRustTypeCount; ++t)
+        tendency[t] = feedback.current_tendency(static_cast<RustType>(t + 1), base.at(current)[t]);
+      environment.stats = seawater::distribution_stats(tendency);
+
+      lsystem::Derivation derived = lsystem::step(std::move(string), parameters, ask, taken);
+      string = std::move(derived.string);
+
+      // Update (sect. 3): the new rust nodes claim their layer and lower the tendencies around them.
+      std::vector<RustEvent> events;
+      for (const lsystem::Rust& r : derived.report.new_rust) {
+        const int type = lsystem::rust_type(r.t, parameters.P);
+        if (type < 1 || type > 6) continue;
+        const auto layer = static_cast<std::size_t>(lsystem::rust_layer(type));
+        if (!rusted[layer][r.p]) {
+          rusted[layer][r.p] = 1;
+          layer_type[layer][r.p] = static_cast<std::uint8_t>(type);
+          ++rusted_count[static_cast<std::size_t>(type - 1)];
+        }
+        if (first_rusted[r.p] < 0) first_rusted[r.p] = iteration;
+        events.push_back({r.p, static_cast<RustType>(type)});
+      }
+      feedback.apply(events);
+
+      SeawaterStep row;
+      for (const lsystem::Module& module : string) {
+        if (std::holds_alternative<lsystem::Apex>(module)) ++row.living_apices;
+        if (const auto* bud = std::get_if<lsystem::Bud>(&module)) (bud->d < 0 ? row.torpid_apices : row.buds) += 1;
+      }
+      row.rusted = rusted_count;
+      row.current = has_currents ? static_cast<int>(current) : -1;
+      result.history.push_back(row);
+      progress.report(0.55 + 0.4 * iteration / std::max(1, settings.iterations), "seawater steps");
+    }
+
+    // Per node: layer densities, blister heights (p21: proportional to the node's l).
+    progress.report(0.95, "transfer");
+    const std::size_t last = schedule.current_at(static_cast<std::size_t>(std::max(1, settings.iterations)));
+    const double blister_scale = settings.blister_scale > 0 ? settings.blister_scale : h / 200;
+    height.assign(n, 0.f);
+    for (const lsystem::Module& module : string)
+      if (const auto* r = std::get_if<lsystem::Rust>(&module))
+        if (lsystem::rust_type(r->t, parameters.P) == 3 && r->l > 0)
+          height[r->p] = std::max(height[r->p], static_cast<float>(r->l * blister_scale));
+    // The string and the tendencies in force are done with: their memory goes before the layers'.
+    release_storage(string);
+    for (auto& t : tendency) release_storage(t);
+    for (std::size_t t = 0; t < kRustTypeCount; ++t) {
+      const auto& base_t = base.at(last)[t];
+      const auto [low, high] = std::minmax_element(base_t.begin(), base_t.end());
+      const auto layer = static_cast<std::size_t>(lsystem::rust_layer(static_cast<int>(t + 1)));
+      node_layer[t].assign(n, 0.f);
+      for (std::size_t v = 0; v < n; ++v)
+        if (layer_type[layer][v] == t + 1) node_layer[t][v] = density(base_t[v], *low, *high);
+    }
+    node_age.assign(first_rusted.begin(), first_rusted.end());
   }
-  std::vector<float> node_age(first_rusted.begin(), first_rusted.end());
 
   const NodeToVertexTransfer transfer(mesh, graph);
-  for (std::size_t t = 0; t < kRustTypeCount; ++t) result.layer[t] = transfer.smooth(node_layer[t]);
+  for (std::size_t t = 0; t < kRustTypeCount; ++t) {
+    result.layer[t] = transfer.smooth(node_layer[t]);
+    release_storage(node_layer[t]);
+  }
   result.blister_height = transfer.smooth(height);
   result.age = transfer.nearest<float>(node_age);
   // The layer order (seed 000 sect. 2): nothing above where no oxide lies below. A vertex on no

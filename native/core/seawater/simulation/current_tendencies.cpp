@@ -1,0 +1,41 @@
+#include "core/seawater/simulation/current_tendencies.h"
+
+#include <algorithm>
+#include <string>
+#include <utility>
+
+#include "core/util/errors.h"
+
+namespace corrode {
+
+CurrentTendencies::CurrentTendencies(const SurfaceMesh& mesh, const SurfaceGraph& graph,
+                                     const EnvironmentFields& fields, const TendencyWeights& weights, Form form)
+    : mesh_(mesh), graph_(graph), count_(std::max<std::size_t>(1, fields.current.size())) {
+  // Per vertex, the currents take 18 floats a vertex and the current in force 6 a node, against
+  // 18 a node for every current per node.
+  if (form == Form::Smaller)
+    form = 3 * mesh.vertex_count() < 2 * graph.node_count() ? Form::PerVertex : Form::PerNode;
+  (form == Form::PerVertex ? per_vertex_ : per_node_).resize(count_);
+  for (std::size_t c = 0; c < count_; ++c) {
+    auto per_vertex = compute_tendencies(normalise_factors(fields, c), weights);
+    if (form == Form::PerVertex) {
+      per_vertex_[c] = std::move(per_vertex);
+    } else {
+      for (std::size_t t = 0; t < kRustTypeCount; ++t) per_node_[c][t] = graph.vertices_to_nodes(mesh, per_vertex[t]);
+    }
+  }
+}
+
+const CurrentTendencies::TypeArrays& CurrentTendencies::at(std::size_t current) {
+  if (current >= count_)
+    throw InvalidInput("current tendencies: current " + std::to_string(current) + " of " + std::to_string(count_));
+  if (!per_node_.empty()) return per_node_[current];
+  if (current != nodes_current_) {
+    for (std::size_t t = 0; t < kRustTypeCount; ++t)
+      nodes_[t] = graph_.vertices_to_nodes(mesh_, per_vertex_[current][t]);
+    nodes_current_ = current;
+  }
+  return nodes_;
+}
+
+}  // namespace corrode
