@@ -103,7 +103,7 @@ def test_every_map_opens_in_independent_readers_with_its_channels_and_range(tmp_
         header = subprocess.run(["exrheader", paths[kind]], check=True, capture_output=True, text=True).stdout
         found = ", ".join(sorted(re.findall(rf"^\s+(\w+), {bits}-bit floating-point", header, re.M)))
         assert found == channels, (kind, header)
-        assert ("run-length" if kind in ("height_exr", "layers") else "zip") in header.lower(), (kind, header)
+        assert ("run-length" if kind in ("height_exr", "age", "layers") else "zip") in header.lower(), (kind, header)
         text = stats(paths[kind])
         assert re.search(r":\s+32 x\s+32, \d channel, (float|half)", text), text
         assert max(stat_row(text, "NanCount")) == 0 and max(stat_row(text, "InfCount")) == 0
