@@ -7,7 +7,12 @@ a .blend, headless.
         [--blisters] [--trigger-deviations X] [--pit-trigger-deviations X] \\
         [--crack-trigger-deviations X] [--seeds-by-index] \\
         [--years Y] [--corrosivity CLASS] [--thickness M] [--start-points N] \\
-        [--mode {uniform,pitting}] [--pitting-factor F] [--resolution R] [--partners NAME ...] \\
+        [--climate-temperature C] [--climate-humidity PERCENT] [--climate-so2 RATE] \\
+        [--climate-chloride RATE] [--new-start-points | --no-new-start-points] \\
+        [--mode {uniform,pitting}] [--pitting-factor F] [--pit-share S] [--resolution R] \\
+        [--nobility METAL] [--partners NAME ...] [--k-ext K] [--contact-tolerance M] \\
+        [--max-galvanic-factor F] [--aeration | --no-aeration] [--aeration-distance M] \\
+        [--scratch-strength S] [--grease-factor F] \\
         [--show-rust] [--uv-create] [--bake DIR] [--bake-resolution R] [--bake-margin M] \\
         [--bake-formats exr,png] [--bake-preset {gltf,unreal,unity}] [--bake-material {render,export}] \\
         [--current DX DY DZ INTENSITY SPREAD]... [--up {+Z,-Z,+Y,-Y,+X,-X}] \\
@@ -42,14 +47,38 @@ a .blend, headless.
 --years Y       exposure time of the atmospheric model, years
 --corrosivity CLASS
                 C1..C5, CX (ISO 9223), very-low, low, medium, high, very-high (seed 001 Table 3),
-                or K,N for the law w(t) = K t^N (g/m², years)
+                climate (ISO 9223 dose-response of the --climate-* values), or K,N for the law
+                w(t) = K t^N (g/m², years)
+--climate-temperature C, --climate-humidity PERCENT, --climate-so2 RATE, --climate-chloride RATE
+                the site of the climate corrosivity: annual mean temperature (°C, -50 to 60),
+                relative humidity (%, 0 to 100), SO₂ and chloride deposition (mg/(m²·day),
+                >= 0); they need --corrosivity climate unless the object already uses it
 --thickness M   metal sheet thickness in metres (default 0.0012)
 --start-points N
                 where the rust starts (seed 001: n0)
---mode MODE     uniform or pitting; --pitting-factor F: how much faster pits corrode
+--new-start-points, --no-new-start-points
+                add up to N new start points from time to time, or keep the first ones only
+--mode MODE     uniform or pitting; --pitting-factor F: how much faster pits corrode;
+                --pit-share S: share of the texels that pit (0 to 1)
 --resolution R  texels along each side of the UV map
+--nobility METAL
+                the objects' metal in the galvanic series: magnesium, zinc, aluminium,
+                carbon-steel, cast-iron, lead, tin, brass, copper, bronze, stainless-steel,
+                titanium, gold (a partner's metal is the partner's own setting)
 --partners NAME ...
                 mesh objects in contact (galvanic couples); replaces the objects' own partners
+--k-ext K       start-point weight on contact and aeration faces (>= 1)
+--contact-tolerance M
+                surfaces closer than M metres touch (0: automatic)
+--max-galvanic-factor F
+                clamp of the galvanic acceleration, the protected/corroded area ratio (>= 1)
+--aeration, --no-aeration
+                whether faces sheltered unlike their neighbours start rust more often;
+                --aeration-distance M: how far sheltering geometry counts (metres, 0: automatic)
+--scratch-strength S, --grease-factor F
+                start-point factor where the painted vertex group corrode_scratch (S >= 1) or
+                corrode_grease (F, 0.001 to 1) has weight 1; paint the groups in the file (a
+                warning says when an object has none)
 --show-rust     show the Corrode Rust material (rust_color, rust_roughness, rust_metallic)
 --uv-create     give objects without a UV map one first (corrode.uv_create: Smart UV Project
                 with an island margin), as --simulate atmospheric and --bake need
@@ -83,13 +112,38 @@ and calls its batch.main(argv).
 """
 
 import argparse
+import math
 import os
 import sys
 
 MODELS = ("seawater", "atmospheric")
 CORROSIVITY_CLASSES = {"c1": 'C1', "c2": 'C2', "c3": 'C3', "c4": 'C4', "c5": 'C5', "cx": 'CX',
                        "very-low": 'VERY_LOW', "low": 'LOW', "medium": 'MEDIUM', "high": 'HIGH',
-                       "very-high": 'VERY_HIGH'}
+                       "very-high": 'VERY_HIGH', "climate": 'CLIMATE'}
+ISO9223_KEYS = ("c1", "c2", "c3", "c4", "c5", "cx")  # named "C1..C5, CX" in messages
+# The site of the climate corrosivity; they are used only when the corrosivity is Climate.
+CLIMATE_FLAGS = ("--climate-temperature", "--climate-humidity", "--climate-so2", "--climate-chloride")
+# Numeric atmospheric flags: the Object.corrode setting each one sets and the unit its message
+# names. The allowed range is the setting's own hard min/max (_setting_range), so the batch
+# accepts exactly what the panel does.
+ATMOSPHERIC_NUMBERS = {
+    "--years": ("atmospheric_years", "years"),
+    "--climate-temperature": ("climate_temperature", "°C"),
+    "--climate-humidity": ("climate_humidity", "%"),
+    "--climate-so2": ("climate_so2", "mg/(m²·day)"),
+    "--climate-chloride": ("climate_chloride", "mg/(m²·day)"),
+    "--thickness": ("thickness", "metres"),
+    "--start-points": ("start_points", None),
+    "--pitting-factor": ("pitting_factor", None),
+    "--pit-share": ("pit_share", None),
+    "--resolution": ("resolution", None),
+    "--k-ext": ("k_ext", None),
+    "--contact-tolerance": ("contact_tolerance", "metres"),
+    "--max-galvanic-factor": ("max_galvanic_factor", None),
+    "--aeration-distance": ("aeration_distance", "metres"),
+    "--scratch-strength": ("scratch_strength", None),
+    "--grease-factor": ("grease_factor", None),
+}
 ATMOSPHERIC_MODES = {"uniform": 'UNIFORM', "pitting": 'PITTING'}
 FREQUENCIES = ("1", "1/2", "1/3")
 BAKE_PRESETS = ("gltf", "unreal", "unity")
@@ -124,12 +178,26 @@ def build_parser():
     parser.add_argument("--seeds-by-index", action="store_true")
     parser.add_argument("--years", type=float, metavar="Y")
     parser.add_argument("--corrosivity", metavar="CLASS")
+    parser.add_argument("--climate-temperature", type=float, metavar="C")
+    parser.add_argument("--climate-humidity", type=float, metavar="PERCENT")
+    parser.add_argument("--climate-so2", type=float, metavar="RATE")
+    parser.add_argument("--climate-chloride", type=float, metavar="RATE")
     parser.add_argument("--thickness", type=float, metavar="M")
     parser.add_argument("--start-points", type=int, metavar="N")
+    parser.add_argument("--new-start-points", action=argparse.BooleanOptionalAction, default=None)
     parser.add_argument("--mode", choices=sorted(ATMOSPHERIC_MODES))
     parser.add_argument("--pitting-factor", type=float, metavar="F")
+    parser.add_argument("--pit-share", type=float, metavar="S")
     parser.add_argument("--resolution", type=int, metavar="R")
+    parser.add_argument("--nobility", metavar="METAL")
     parser.add_argument("--partners", nargs="+", metavar="NAME")
+    parser.add_argument("--k-ext", type=float, metavar="K")
+    parser.add_argument("--contact-tolerance", type=float, metavar="M")
+    parser.add_argument("--max-galvanic-factor", type=float, metavar="F")
+    parser.add_argument("--aeration", action=argparse.BooleanOptionalAction, default=None)
+    parser.add_argument("--aeration-distance", type=float, metavar="M")
+    parser.add_argument("--scratch-strength", type=float, metavar="S")
+    parser.add_argument("--grease-factor", type=float, metavar="F")
     parser.add_argument("--show-rust", action="store_true")
     parser.add_argument("--uv-create", action="store_true")
     parser.add_argument("--bake", metavar="DIR")
@@ -186,10 +254,10 @@ def parse(argv):
             "--crack-trigger-deviations": args.crack_trigger_deviations,
             "--seeds-by-index": args.seeds_by_index or None}),
             ("atmospheric", {
-            "--years": args.years, "--corrosivity": args.corrosivity, "--thickness": args.thickness,
-            "--start-points": args.start_points, "--mode": args.mode,
-            "--pitting-factor": args.pitting_factor, "--resolution": args.resolution,
-            "--partners": args.partners})):
+            **{flag: _flag_value(args, flag) for flag in ATMOSPHERIC_NUMBERS},
+            "--corrosivity": args.corrosivity, "--new-start-points": args.new_start_points,
+            "--mode": args.mode, "--nobility": args.nobility, "--partners": args.partners,
+            "--aeration": args.aeration})):
         given = [name for name, value in options.items() if value is not None]
         if given and args.simulate != model:
             raise BatchError(f"{', '.join(given)} need --simulate {model}")
@@ -199,16 +267,14 @@ def parse(argv):
             raise BatchError(f"--{name.replace('_', '-')} must be >= 0")
     if args.corrosivity is not None:
         args.corrosivity_setting = corrosivity_setting(args.corrosivity)
-    if args.years is not None and args.years <= 0.0:
-        raise BatchError("--years must be > 0")
-    if args.thickness is not None and args.thickness <= 0.0:
-        raise BatchError("--thickness must be > 0 (metres)")
-    if args.start_points is not None and args.start_points < 1:
-        raise BatchError("--start-points must be >= 1")
-    if args.pitting_factor is not None and args.pitting_factor < 1.0:
-        raise BatchError("--pitting-factor must be >= 1")
-    if args.resolution is not None and not 16 <= args.resolution <= 16384:
-        raise BatchError("--resolution must be between 16 and 16384")
+    for flag, (setting, unit) in ATMOSPHERIC_NUMBERS.items():
+        _check_range(flag, _flag_value(args, flag), setting, unit)
+    args.climate_flags = [flag for flag in CLIMATE_FLAGS if _flag_value(args, flag) is not None]
+    if args.climate_flags and args.corrosivity is not None and args.corrosivity_setting[0] != 'CLIMATE':
+        raise BatchError(f"{', '.join(args.climate_flags)} need --corrosivity climate, "
+                         f"not --corrosivity {args.corrosivity}")
+    if args.nobility is not None:
+        args.nobility_setting = nobility_setting(args.nobility)
     if args.iterations is not None and args.iterations < 0:
         raise BatchError("--iterations must be >= 0")
     if args.seeds is not None and args.seeds < 1:
@@ -234,25 +300,85 @@ def parse(argv):
     return args
 
 
+def _flag_value(args, flag):
+    return getattr(args, flag[2:].replace("-", "_"))
+
+
+def _setting_range(name):
+    """The hard (min, max) of Object.corrode.<name>; None where the property sets no limit."""
+    import bpy
+
+    prop = bpy.types.Object.bl_rna.properties["corrode"].fixed_type.properties[name]
+    low, high = prop.hard_min, prop.hard_max
+    if prop.type == 'FLOAT':
+        # RNA keeps float limits as float32 (0.001 reads 0.0010000000475); 7 digits give them back.
+        low, high = float(f"{low:.7g}"), float(f"{high:.7g}")
+        unlimited = 1e38
+    else:
+        unlimited = 2 ** 31 - 1
+    return (None if low <= -unlimited else low), (None if high >= unlimited else high)
+
+
+def _check_range(flag, value, setting, unit=None):
+    """Refuse a value outside the hard range of Object.corrode.<setting>, which Blender would
+    otherwise clamp without a word."""
+    if value is None:
+        return
+    low, high = _setting_range(setting)
+    if math.isfinite(value) and (low is None or value >= low) and (high is None or value <= high):
+        return
+    unit = f" ({unit})" if unit else ""
+    if low is not None and high is not None:
+        raise BatchError(f"{flag} must be between {low:g} and {high:g}{unit}")
+    if low is not None:
+        raise BatchError(f"{flag} must be >= {low:g}{unit}")
+    if high is not None:
+        raise BatchError(f"{flag} must be <= {high:g}{unit}")
+    raise BatchError(f"{flag} must be a finite number{unit}")
+
+
+def _choice_key(text):
+    return text.strip().lower().replace(" ", "-").replace("_", "-")
+
+
 def corrosivity_setting(text):
     """(corrosivity id, custom (k, n) or None) for a --corrosivity value."""
-    key = text.strip().lower().replace(" ", "-").replace("_", "-")
+    key = _choice_key(text)
     if key in CORROSIVITY_CLASSES:
         return CORROSIVITY_CLASSES[key], None
     try:
         k, n = (float(part) for part in text.split(","))
     except ValueError:
         raise BatchError(f"--corrosivity {text!r}: give C1..C5, CX, "
-                         f"{', '.join(k for k in CORROSIVITY_CLASSES if not k.startswith('c'))} "
+                         f"{', '.join(k for k in CORROSIVITY_CLASSES if k not in ISO9223_KEYS)} "
                          "or K,N") from None
-    if k < 0.0 or n <= 0.0:
-        raise BatchError(f"--corrosivity {text!r}: K must be >= 0 and N > 0")
+    (k_low, k_high), (n_low, n_high) = _setting_range("custom_k"), _setting_range("custom_n")
+    if not (math.isfinite(k) and k >= k_low and (k_high is None or k <= k_high)
+            and math.isfinite(n) and n_low <= n <= n_high):
+        k_range = f">= {k_low:g}" if k_high is None else f"between {k_low:g} and {k_high:g}"
+        raise BatchError(f"--corrosivity {text!r}: K must be {k_range} "
+                         f"and N between {n_low:g} and {n_high:g}")
     return 'CUSTOM', (k, n)
 
 
-def _apply_settings(obj, args):
-    import math
+def nobility_choices():
+    """--nobility values (the metals of the galvanic series, least noble first) and their ids."""
+    import bpy
 
+    prop = bpy.types.Object.bl_rna.properties["corrode"].fixed_type.properties["nobility"]
+    return {_choice_key(item.identifier): item.identifier for item in prop.enum_items}
+
+
+def nobility_setting(text):
+    """The Object.corrode.nobility id for a --nobility value."""
+    choices = nobility_choices()
+    key = _choice_key(text)
+    if key not in choices:
+        raise BatchError(f"--nobility {text!r}: choose one of {', '.join(choices)}")
+    return choices[key]
+
+
+def _apply_settings(obj, args):
     settings = obj.corrode
     if args.seed is not None:
         settings.seed = args.seed
@@ -299,26 +425,36 @@ def _apply_settings(obj, args):
 def _apply_atmospheric(settings, args):
     import bpy
 
-    if args.years is not None:
-        settings.atmospheric_years = args.years
+    for flag, (setting, _) in ATMOSPHERIC_NUMBERS.items():
+        if _flag_value(args, flag) is not None:
+            setattr(settings, setting, _flag_value(args, flag))
     if args.corrosivity is not None:
         settings.corrosivity, custom = args.corrosivity_setting
         if custom is not None:
             settings.custom_k, settings.custom_n = custom
-    if args.thickness is not None:
-        settings.thickness = args.thickness
-    if args.start_points is not None:
-        settings.start_points = args.start_points
+    if args.new_start_points is not None:
+        settings.add_start_points = args.new_start_points
     if args.mode is not None:
         settings.atmospheric_mode = ATMOSPHERIC_MODES[args.mode]
-    if args.pitting_factor is not None:
-        settings.pitting_factor = args.pitting_factor
-    if args.resolution is not None:
-        settings.resolution = args.resolution
+    if args.nobility is not None:
+        settings.nobility = args.nobility_setting
+    if args.aeration is not None:
+        settings.aeration = args.aeration
     if args.partners is not None:
         settings.partners.clear()
         for name in args.partners:
             settings.partners.add().object = bpy.data.objects[name]
+
+
+def _warn_missing_masks(obj, args):
+    """A strength without its painted vertex group changes nothing: tell the TD."""
+    from .blender import naming
+
+    for flag, value, group in (("--scratch-strength", args.scratch_strength, naming.SCRATCH_GROUP),
+                               ("--grease-factor", args.grease_factor, naming.GREASE_GROUP)):
+        if value is not None and obj.vertex_groups.get(group) is None:
+            print(f"corrode batch: warning: '{obj.name}' has no vertex group {group}; {flag} is "
+                  "stored but has no effect until it is painted", file=sys.stderr)
 
 
 def _resolve_objects(names):
@@ -447,6 +583,11 @@ def main(argv=None):
             if args.bake and len(obj.data.uv_layers) == 0 and not args.uv_create:
                 raise BatchError(f"'{obj.name}' has no UV map: --bake bakes into the UV layout; "
                                  "unwrap it first or add --uv-create")
+            if args.simulate == "atmospheric" and args.climate_flags and args.corrosivity is None \
+                    and obj.corrode.corrosivity != 'CLIMATE':
+                # The climate values would be stored but not used: say so rather than run.
+                raise BatchError(f"'{obj.name}' uses the corrosivity {obj.corrode.corrosivity}: "
+                                 f"{', '.join(args.climate_flags)} need --corrosivity climate")
         if args.save is None and not bpy.data.filepath:
             raise BatchError("the file has never been saved: give --save OUT.blend")
         preview_names = {}
@@ -472,6 +613,8 @@ def main(argv=None):
             written = [n for n in obj.data.attributes.keys() if naming.is_run_output(n)]
             print(f"corrode batch: '{obj.name}': {len(written)} attributes, "
                   f"{len(obj.data.vertices)} vertices")
+        if args.simulate == "atmospheric":
+            _warn_missing_masks(obj, args)
         if args.simulate:
             if args.steady is not None and args.steady > len(obj.corrode.currents):
                 return _fail(obj, f"--steady {args.steady}: it has {len(obj.corrode.currents)} currents",

@@ -1,5 +1,6 @@
 """batch.py, the headless command line, on a saved .blend (run as a separate Blender process)."""
 
+import math
 import os
 import subprocess
 import sys
@@ -163,6 +164,173 @@ def test_batch_failed_run_exits_1():
     assert proc.returncode == 1, (proc.returncode, proc.stderr[-800:])
     assert "no faces" in proc.stderr, proc.stderr[-800:]
     assert os.path.getmtime(path) == before
+
+
+
+# --- atmospheric settings -------------------------------------------------------------------
+
+def _contact_scene(name, **torus_settings):
+    """A small torus (0.39 m²) lying on a 2 m block (24 m²): a zinc torus there is accelerated by
+    the area ratio, about 60, unless the clamp is lower. Its Object.corrode starts from
+    torus_settings."""
+    torus = ct.torus(name="Torus", major=0.2, minor=0.05, segments=24, rings=8)
+    ct.cube(name="Block", size=2.0, location=(0.0, 0.0, -1.05))  # top face at the torus's bottom
+    for key, value in torus_settings.items():
+        setattr(torus.corrode, key, value)
+    path = os.path.join(ct.outdir(), name)
+    bpy.ops.wm.save_as_mainfile(filepath=path, check_existing=False)
+    return path
+
+
+def _fresh(path):
+    if os.path.exists(path):
+        os.remove(path)
+    return path
+
+
+CLIMATE = {"temperature": 18.0, "humidity": 85.0, "so2": 25.0, "chloride": 60.0}
+
+
+def test_batch_atmospheric_settings_land_and_show_in_the_report():
+    source = _contact_scene("batch_atm_flags_in.blend")
+    bpy.ops.wm.open_mainfile(filepath=source)
+    torus = bpy.data.objects["Torus"]
+    group = torus.vertex_groups.new(name="corrode_scratch")  # painted scratches, no grease
+    group.add(range(0, len(torus.data.vertices), 3), 1.0, 'REPLACE')
+    bpy.ops.wm.save_mainfile()
+    out = _fresh(os.path.join(ct.outdir(), "batch_atm_flags_out.blend"))
+    proc = _batch(source, "--objects", "Torus", "--uv-create", "--simulate", "atmospheric",
+                  "--years", "2", "--corrosivity", "climate",
+                  "--climate-temperature", str(CLIMATE["temperature"]),
+                  "--climate-humidity", str(CLIMATE["humidity"]), "--climate-so2", str(CLIMATE["so2"]),
+                  "--climate-chloride", str(CLIMATE["chloride"]),
+                  "--start-points", "4", "--no-new-start-points", "--mode", "pitting", "--pit-share", "0.2",
+                  "--resolution", "32", "--nobility", "zinc", "--partners", "Block", "--k-ext", "80",
+                  "--contact-tolerance", "0.01", "--max-galvanic-factor", "3", "--no-aeration",
+                  "--aeration-distance", "0.05", "--scratch-strength", "40", "--grease-factor", "0.05",
+                  "--no-occluders", "--save", out)
+    assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-2000:]
+    assert "galvanic factor 3," in proc.stdout, proc.stdout[-1500:]
+    assert "no vertex group corrode_grease; --grease-factor" in proc.stderr, proc.stderr[-1500:]
+    assert "corrode_scratch" not in proc.stderr, "the scratch group is painted"
+    bpy.ops.wm.open_mainfile(filepath=out)
+    settings = bpy.data.objects["Torus"].corrode
+    assert settings.corrosivity == 'CLIMATE'
+    for key, value in CLIMATE.items():
+        assert math.isclose(getattr(settings, "climate_" + key), value, rel_tol=1e-6), key
+    assert settings.add_start_points is False and settings.aeration is False
+    assert settings.nobility == 'ZINC' and settings.atmospheric_mode == 'PITTING'
+    for key, value in (("pit_share", 0.2), ("k_ext", 80.0), ("contact_tolerance", 0.01),
+                       ("max_galvanic_factor", 3.0), ("aeration_distance", 0.05),
+                       ("scratch_strength", 40.0), ("grease_factor", 0.05)):
+        assert math.isclose(getattr(settings, key), value, rel_tol=1e-6), (key, getattr(settings, key))
+    report = _atmospheric_report(bpy.data.objects["Torus"])
+    # The clamp, not the area ratio (about 60), sets the acceleration.
+    assert report["galvanic_factor"] == 3.0 and report["contact_faces"] > 0, report
+    assert not report["is_protected"], report
+    assert report["aeration_faces"] == 0, report
+    assert report["initial_start_points"] == 4 and report["start_points"] == 4, report
+    # The climate's dose-response law, at 2 years, times the area and the clamped factor.
+    expected = ct.submodule("sim").expected_loss(dict(CLIMATE), 2.0)
+    assert report["law"] == expected["law"], (report["law"], expected["law"])
+    assert math.isclose(report["target_mass_g"], expected["mass_g_per_m2"] * report["area_m2"] * 3.0,
+                        rel_tol=1e-6), (report, expected)
+
+
+def _atmospheric_report(obj):
+    report = obj.corrode.get(ct.submodule("blender.naming").REPORT_KEY)
+    return report.to_dict() if hasattr(report, "to_dict") else dict(report)
+
+
+def test_batch_atmospheric_switches_on_and_reads_the_climate_of_the_object():
+    # The artist left New Start Points and aeration off and chose Climate: the batch turns them
+    # back on and changes one climate value without repeating --corrosivity climate.
+    source = _contact_scene("batch_atm_on_in.blend", add_start_points=False, aeration=False,
+                            corrosivity='CLIMATE', climate_so2=40.0)
+    out = _fresh(os.path.join(ct.outdir(), "batch_atm_on_out.blend"))
+    proc = _batch(source, "--objects", "Torus", "--uv-create", "--simulate", "atmospheric",
+                  "--years", "1", "--resolution", "16", "--new-start-points", "--aeration",
+                  "--climate-humidity", "60", "--nobility", "Stainless Steel", "--no-occluders",
+                  "--save", out)
+    assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-2000:]
+    bpy.ops.wm.open_mainfile(filepath=out)
+    settings = bpy.data.objects["Torus"].corrode
+    assert settings.add_start_points is True and settings.aeration is True
+    assert settings.corrosivity == 'CLIMATE' and settings.nobility == 'STAINLESS_STEEL'
+    assert math.isclose(settings.climate_humidity, 60.0) and math.isclose(settings.climate_so2, 40.0)
+    law = ct.submodule("sim").expected_loss(settings.corrosivity_value(), 1.0)["law"]
+    assert _atmospheric_report(bpy.data.objects["Torus"])["law"] == law
+
+
+def test_batch_atmospheric_ranges_are_the_settings_own():
+    # Each numeric flag takes its setting's hard minimum (float limits are float32 in RNA) and
+    # refuses the value just below it, naming the flag; the same for the maximum where there is one.
+    batch = ct.submodule("batch")
+    base = ["--objects", "A", "--simulate", "atmospheric"]
+    for flag, (setting, _) in batch.ATMOSPHERIC_NUMBERS.items():
+        prop = bpy.types.Object.bl_rna.properties["corrode"].fixed_type.properties[setting]
+        low, high = batch._setting_range(setting)
+        assert low is not None and math.isclose(low, prop.hard_min, rel_tol=1e-6), (flag, low)
+        assert high is None or math.isclose(high, prop.hard_max, rel_tol=1e-6), (flag, high)
+        integer = prop.type == 'INT'
+        step = 1 if integer else max(abs(low) * 1e-3, 1e-3)
+        for value in (low,) + (() if high is None else (high,)):
+            args = batch.parse(base + [flag, str(value)])
+            assert getattr(args, flag[2:].replace("-", "_")) == value, flag
+        outside = [low - step] + ([] if high is None else [high + step])
+        for value in outside:
+            exc = ct.raises(batch.BatchError, batch.parse, base + [flag, str(value)])
+            assert str(exc).startswith(f"{flag} must be"), (flag, value, str(exc))
+            assert f"{low:g}" in str(exc), (flag, str(exc))
+        if not integer:
+            exc = ct.raises(batch.BatchError, batch.parse, base + [flag, "nan"])
+            assert flag in str(exc), (flag, str(exc))
+
+
+def test_batch_atmospheric_choices():
+    batch = ct.submodule("batch")
+    base = ["--objects", "A", "--simulate", "atmospheric"]
+    metals = batch.nobility_choices()
+    assert list(metals)[0] == "magnesium" and metals["carbon-steel"] == 'CARBON_STEEL', metals
+    assert batch.parse(base + ["--nobility", "cast_iron"]).nobility_setting == 'CAST_IRON'
+    exc = ct.raises(batch.BatchError, batch.parse, base + ["--nobility", "unobtainium"])
+    assert "--nobility 'unobtainium'" in str(exc) and "carbon-steel" in str(exc), exc
+    assert batch.parse(base + ["--corrosivity", "Climate"]).corrosivity_setting == ('CLIMATE', None)
+    exc = ct.raises(batch.BatchError, batch.parse, base + ["--corrosivity", "100,5"])
+    assert "N between 0.01 and 2" in str(exc), exc
+    exc = ct.raises(batch.BatchError, batch.parse, base + ["--corrosivity", "C9"])
+    assert "climate" in str(exc) and "K,N" in str(exc), exc
+    exc = ct.raises(batch.BatchError, batch.parse, base + ["--corrosivity", "c4", "--climate-so2", "5"])
+    assert "--climate-so2 need --corrosivity climate" in str(exc), exc
+    args = batch.parse(base + ["--no-aeration", "--new-start-points"])
+    assert args.aeration is False and args.new_start_points is True
+    args = batch.parse(base)
+    assert args.aeration is None and args.new_start_points is None, "unset flags leave the object's"
+
+
+def test_batch_atmospheric_bad_values_exit_2_and_save_nothing():
+    source = _contact_scene("batch_atm_bad.blend")
+    before = os.path.getmtime(source)
+    run = ("--objects", "Torus", "--uv-create", "--simulate", "atmospheric")
+    cases = [
+        (run + ("--climate-humidity", "120"), "--climate-humidity must be between 0 and 100"),
+        (run + ("--climate-temperature", "-80"), "--climate-temperature must be between -50 and 60"),
+        (run + ("--grease-factor", "0"), "--grease-factor must be between 0.001 and 1"),
+        (run + ("--max-galvanic-factor", "0.5"), "--max-galvanic-factor must be >= 1"),
+        (run + ("--contact-tolerance", "-1"), "--contact-tolerance must be >= 0 (metres)"),
+        (run + ("--k-ext", "lots"), "--k-ext"),
+        (run + ("--nobility", "mithril"), "--nobility"),
+        (run + ("--aeration", "--pit-share", "2"), "--pit-share must be between 0 and 1"),
+        # The torus's corrosivity is C3: the climate values would change nothing.
+        (run + ("--climate-chloride", "30"), "--climate-chloride need --corrosivity climate"),
+        (("--objects", "Torus", "--simulate", "seawater", "--no-aeration", "--scratch-strength", "5"),
+         "--scratch-strength, --aeration need --simulate atmospheric"),
+    ]
+    for args, needle in cases:
+        proc = _batch(source, *args)
+        assert proc.returncode == 2, (args, proc.returncode, proc.stderr[-800:])
+        assert needle in proc.stderr, (args, proc.stderr[-800:])
+    assert os.path.getmtime(source) == before, "nothing may be saved on error"
 
 
 ct.main(globals())
