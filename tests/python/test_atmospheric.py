@@ -559,3 +559,13 @@ def test_triangles_finer_than_a_texel_keep_their_metal():
     assert report["area_m2"] == pytest.approx(0.09, rel=1e-6)
     assert report["lost_mass_g"] == pytest.approx(sim.expected_loss("C4", 3)["mass_g_per_m2"] * 0.09, rel=1e-6)
     assert np.all(result["age"][result["loss"] > 0] >= 0)
+
+
+def test_the_largest_map_is_refused_by_the_memory_check_not_by_a_lower_limit(monkeypatch):
+    # The panel, the core and the API all allow 16384 texels a side; whether it fits is the
+    # memory check's call (here with a 64 MiB limit, as a farm job would set).
+    monkeypatch.setenv("CORRODE_MEMORY_LIMIT_MIB", "64")
+    with pytest.raises(ValueError, match="MiB"):
+        run(years=1.0, resolution=16384)
+    with pytest.raises(ValueError, match="resolution"):
+        run(years=1.0, resolution=16385)

@@ -103,8 +103,9 @@ def simulate_atmospheric(vertices, triangles, uvs, *, years, corrosivity="C3", t
     mode: "uniform" (corrosion spreads, then deepens) or "pitting" (a share `pit_share` of the
         newly corroded texels become pits that deepen `pitting_factor` times faster; seed 001
         uses 10).
-    resolution: texels per side of the UV square, 8 to 8192 (resolution^2 texels; the maps take
-        11 x 4 bytes per texel).
+    resolution: texels per side of the UV square, 8 to 16384 (resolution^2 texels; the maps take
+        11 x 4 bytes per texel; a run too large for the machine's memory is refused before it
+        starts).
     scratch: per-vertex k_str >= 1, painted scratches that attract starting points; grease:
         per-vertex k_gr in (0, 1], greasy films that repel them (sect. 3.1). None: 1 everywhere.
         A face takes the mean of its corners.
@@ -154,7 +155,7 @@ def simulate_atmospheric(vertices, triangles, uvs, *, years, corrosivity="C3", t
         "pitting": mode == "pitting",
         "pitting_factor": check.number(pitting_factor, "pitting_factor", low=1, high=1000),
         "pit_share": check.number(pit_share, "pit_share", low=0, high=1),
-        "resolution": check.integer(resolution, "resolution", low=8, high=8192),
+        "resolution": check.integer(resolution, "resolution", low=8, high=16384),
         "time_step": check.number(time_step, "time_step", low=0, low_open=True, high=100),
         "k_ext": check.number(k_ext, "k_ext", low=1, high=1e6),
         "nobility": check.metal(nobility, _native.metal_nobility),
