@@ -10,6 +10,21 @@ namespace corrode {
 
 namespace {
 
+// ISA-L's AVX2 and AVX-512 kernels (igzip, adler32) return with the upper halves of the vector
+// registers in use, and until they are cleared every SSE instruction this thread runs afterwards
+// pays for it: the bake's normal map and PNG rows took 2.5 times as long after the first file.
+// Cleared on the way out of deflate_piece, exceptions included.
+struct ClearUpperVectorState {
+  ClearUpperVectorState() = default;
+  ClearUpperVectorState(const ClearUpperVectorState&) = delete;
+  ClearUpperVectorState& operator=(const ClearUpperVectorState&) = delete;
+  ~ClearUpperVectorState() {
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+    if (__builtin_cpu_supports("avx")) asm volatile("vzeroupper" ::: "memory");
+#endif
+  }
+};
+
 // igzip's working memory for a level, kept by each thread for the next piece.
 std::vector<unsigned char>& igzip_level_buffer(int level) {
   static constexpr std::size_t kSizes[] = {ISAL_DEF_LVL0_DEFAULT, ISAL_DEF_LVL1_DEFAULT, ISAL_DEF_LVL2_DEFAULT,
@@ -69,6 +84,7 @@ void deflate_with_zlib(const unsigned char* data, std::size_t size, bool last, i
 void deflate_piece(const unsigned char* data, std::size_t size, bool last, int level, DeflatedPiece& out) {
   if (level < 0 || level > 9) throw std::invalid_argument("deflate level must be in [0, 9]");
   if (size > (std::size_t{1} << 30)) throw std::invalid_argument("deflate piece larger than 1 GiB");
+  const ClearUpperVectorState clear_on_return;
   out.raw_bytes = size;
   out.adler = isal_adler32(1, data, size);
   if (level >= 1 && level <= 3)

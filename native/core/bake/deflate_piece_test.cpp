@@ -5,8 +5,13 @@
 
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <stdexcept>
 #include <vector>
+
+#if defined(__x86_64__)
+#include <cpuid.h>
+#endif
 
 namespace corrode {
 namespace {
@@ -63,6 +68,33 @@ TEST(DeflatePiece, IncompressibleInputStillFits) {
   deflate_piece(noise.data(), noise.size(), true, 1, piece);
   EXPECT_EQ(inflate_joined({piece}, noise.size()), noise);
   EXPECT_EQ(piece.adler, static_cast<std::uint32_t>(adler32(1, noise.data(), static_cast<uInt>(noise.size()))));
+}
+
+// Whether the upper halves of this thread's YMM registers are marked in use (XINUSE bit 2, read
+// with XGETBV 1 where CPUID leaf 0xD says it can be); nullopt where that cannot be asked.
+std::optional<bool> upper_vector_state_in_use() {
+#if defined(__x86_64__)
+  unsigned a = 0, b = 0, c = 0, d = 0;
+  if (!__builtin_cpu_supports("avx") || !__get_cpuid_count(0xD, 1, &a, &b, &c, &d) || !(a & (1u << 2)))
+    return std::nullopt;
+  unsigned low = 0, high = 0;
+  asm volatile("xgetbv" : "=a"(low), "=d"(high) : "c"(1u));
+  return (low & (1u << 2)) != 0;
+#else
+  return std::nullopt;
+#endif
+}
+
+TEST(DeflatePiece, LeavesNoUpperVectorStateBehind) {
+  // Left in use, it slows every later SSE instruction of the thread (deflate_piece.cpp).
+  if (!upper_vector_state_in_use()) GTEST_SKIP() << "this CPU cannot tell whether the AVX state is in use";
+  const std::vector<unsigned char> data = sample_bytes(1 << 18);
+  for (int level : {0, 1, 2, 3, 6}) {
+    DeflatedPiece piece;
+    deflate_piece(data.data(), data.size(), true, level, piece);
+    const std::optional<bool> in_use = upper_vector_state_in_use();
+    EXPECT_FALSE(*in_use) << "level " << level;
+  }
 }
 
 TEST(DeflatePiece, RefusesLevelsOutOfRange) {
