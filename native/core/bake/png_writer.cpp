@@ -91,7 +91,8 @@ void quantize_row(const float* values, double scale, double offset, int width, s
     const __m128d s = _mm_set1_pd(scale), o = _mm_set1_pd(offset), zero = _mm_setzero_pd(), one = _mm_set1_pd(1.0);
     const __m128d full = _mm_set1_pd(65535.0), half = _mm_set1_pd(0.5);
     for (; x + 2 <= width; x += 2) {
-      const __m128d f = _mm_cvtps_pd(_mm_castpd_ps(_mm_load_sd(reinterpret_cast<const double*>(values + x))));
+      // Two floats by one unaligned 64-bit load.
+      const __m128d f = _mm_cvtps_pd(_mm_castsi128_ps(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(values + x))));
       const __m128d v = _mm_min_pd(_mm_max_pd(_mm_add_pd(_mm_mul_pd(f, s), o), zero), one);
       const __m128i q = _mm_cvttpd_epi32(_mm_add_pd(_mm_mul_pd(v, full), half));
       codes[x] = static_cast<std::uint16_t>(_mm_cvtsi128_si32(q));
