@@ -219,16 +219,16 @@ class PbrFiles {
     write_exr(context_.pending.add(path), context_.r.width, context_.r.height, channels, options);
     std::vector<std::string> names;
     for (const ExrChannel& c : channels) names.push_back(c.name);
-    done({order, {kind, "exr", path, names}}, "write exr");
+    done({{kExrFile, order}, {kind, "exr", path, names}}, "write exr");
   }
   void png(std::size_t order, const std::string& kind, const std::string& stem, const std::vector<PngChannel>& channels,
            std::vector<std::string> meanings) {
     const std::string path = context_.path_of(stem, ".png");
     write_png16(context_.pending.add(path), context_.r.width, context_.r.height, channels, context_.png_options);
-    done({kExrSlots + order, {kind, "png", path, std::move(meanings)}}, "write png");
+    done({{kPngFile, order}, {kind, "png", path, std::move(meanings)}}, "write png");
   }
-  // Fraction of the whole bake reached after `files` more files (files span 0.5 to 0.92, the
-  // normal map's 0.06 inside it).
+  // Fraction of the whole bake reached once `files_written` files are written (files span 0.5
+  // to 0.92, the normal map's 0.06 inside it).
   double fraction(std::size_t files_written, bool normal_done) const {
     return 0.5 + 0.36 * static_cast<double>(files_written) / static_cast<double>(std::max<std::size_t>(count_, 1)) +
            (normal_done ? 0.06 : 0.0);
@@ -241,8 +241,10 @@ class PbrFiles {
   }
 
  private:
-  static constexpr std::size_t kExrSlots = 100;
-  void done(std::pair<std::size_t, BakedFile> file, const char* stage) {
+  // Where a file is listed: EXR files before PNG files, each by the order of its map.
+  enum Format { kExrFile, kPngFile };
+  using ListPlace = std::pair<Format, std::size_t>;
+  void done(std::pair<ListPlace, BakedFile> file, const char* stage) {
     listed_.push_back(std::move(file));
     context_.clock.lap(stage);
     context_.progress.report(fraction(listed_.size(), normal_done_), stage);
@@ -250,7 +252,7 @@ class PbrFiles {
   BakeContext& context_;
   std::size_t count_;
   bool normal_done_ = false;
-  std::vector<std::pair<std::size_t, BakedFile>> listed_;
+  std::vector<std::pair<ListPlace, BakedFile>> listed_;
 };
 
 // The PBR set (detail, BRDF, normal, padding, EXR and PNG files, presets); every plane it makes
