@@ -5,7 +5,7 @@
 // binding does), curvature, the ray scene, accessibility, currents, salt, all fields, the
 // tendencies of seed 000 sect. 4.1 and the whole seawater run.
 //
-//   corrode_bench [--sizes 10k,100k,1m,scene (default); also 4m, or none]
+//   corrode_bench [--sizes 10k,100k,1m,scene (default); also 4m, 1m-shuffled, or none]
 //                 [--stages ingest,curvature,...] [--json build/bench.json] [--threads N]
 //
 // --stages runs only those stages (and what they need: the scene for the ray stages, the fields
@@ -38,9 +38,11 @@
 #include "core/fields/salt_noise.h"
 #include "core/mesh/mesh_arrays.h"
 #include "core/mesh/shape_generators.h"
+#include "core/mesh/spatial_order.h"
 #include "core/rays/ray_scene.h"
 #include "core/seawater/simulation/seawater_simulation.h"
 #include "core/seawater/tendency.h"
+#include "core/util/random.h"
 #include "ray_replay.h"
 #include "stopwatch.h"
 
@@ -101,6 +103,22 @@ SurfaceMesh translated(const SurfaceMesh& mesh, const Vec3& offset) {
   return SurfaceMesh(std::move(positions), mesh.triangles());
 }
 
+// The mesh with its vertices in a fixed pseudo-random order (Fisher-Yates on mix64), as meshes
+// that were remeshed, decimated or imported often arrive: what the stages' spatial visiting
+// order is for.
+SurfaceMesh shuffled(const SurfaceMesh& mesh) {
+  const std::size_t n = mesh.vertex_count();
+  std::vector<std::uint32_t> slot(n);
+  for (std::size_t v = 0; v < n; ++v) slot[v] = static_cast<std::uint32_t>(v);
+  for (std::size_t i = n; i > 1; --i) std::swap(slot[i - 1], slot[mix64(i) % i]);
+  std::vector<Vec3> positions(n);
+  for (std::size_t v = 0; v < n; ++v) positions[slot[v]] = mesh.position(v);
+  std::vector<Triangle> triangles = mesh.triangles();
+  for (Triangle& t : triangles)
+    for (std::uint32_t& v : t) v = slot[v];
+  return SurfaceMesh(std::move(positions), std::move(triangles));
+}
+
 // Tori of 2 * major * minor triangles (tube radius 0.35 of the ring radius), and a scene: the
 // 100k torus among four other generated objects that shadow it and bound its accessibility (a
 // sphere in its hole, a box beside it, an ellipsoid above, the ground plane under it).
@@ -110,12 +128,14 @@ Case make_case(const std::string& size) {
   if (size == "100k") return {"torus 100k", shapes::torus(1.0, 0.35, 316, 158), {}};
   if (size == "1m") return {"torus 1m", shapes::torus(1.0, 0.35, 1000, 500), {}};
   if (size == "4m") return {"torus 4m", shapes::torus(1.0, 0.35, 2000, 1000), {}};
+  if (size == "1m-shuffled")
+    return {"torus 1m shuffled", shuffled(shapes::torus(1.0, 0.35, 1000, 500)), {}};
   if (size == "scene")
     return {"scene 5 objects", shapes::torus(1.0, 0.35, 316, 158),
             {shapes::icosphere(0.5, 5), translated(shapes::box(0.6, 3.0, 1.5, 30), {1.9, 0, 0}),
              translated(shapes::ellipsoid(0.8, 0.5, 0.3, 64, 128), {-0.4, 0.3, 1.0}),
              translated(shapes::plane(6.0, 100), {0, 0, -0.4})}};
-  std::fprintf(stderr, "unknown size '%s' (use 10k, 100k, 1m, 4m, scene)\n", size.c_str());
+  std::fprintf(stderr, "unknown size '%s' (use 10k, 100k, 1m, 4m, scene, 1m-shuffled)\n", size.c_str());
   std::exit(2);
 }
 
@@ -209,6 +229,9 @@ std::vector<Row> run_case(const Case& c, const std::set<std::string>& stages) {
     rows.push_back(r);
   }
   double ray_count = 0;
+  // The stages' visiting order, for the replays (the stages compute their own, timed).
+  const std::vector<std::uint32_t> order =
+      want("accessibility") || want("currents") ? spatial_order(mesh) : std::vector<std::uint32_t>{};
   if (want("accessibility")) {
     Row r = row("accessibility");
     std::vector<float> field;
@@ -224,7 +247,7 @@ std::vector<Row> run_case(const Case& c, const std::set<std::string>& stages) {
     for (int k = 0; k < reps; ++k) {
       r.time = fastest(r.time, timed(stage));
       const Replay replay = replay_accessibility(mesh, *scene, max_radius,
-                                                 settings.accessibility_rays, settings.seed);
+                                                 settings.accessibility_rays, settings.seed, order);
       r.raw = fastest(r.raw, replay.closest);
       r.raw_occluded = fastest(r.raw_occluded, replay.occluded);
       r.rays = static_cast<double>(replay.rays);
@@ -242,10 +265,12 @@ std::vector<Row> run_case(const Case& c, const std::set<std::string>& stages) {
     Row r = row("currents (3)");
     const std::size_t k_count = settings.currents.size();
     std::vector<std::vector<float>> fields(k_count);
+    // The visiting order computed once for the three, as compute_environment_fields does.
     auto stage = [&] {
+      const std::vector<std::uint32_t> visit = spatial_order(mesh);
       for (std::size_t k = 0; k < k_count; ++k)
         fields[k] = compute_current(mesh, *scene, settings.currents[k], settings.current_samples,
-                                    settings.seed + k, span("current"));
+                                    settings.seed + k, span("current"), visit);
     };
     const Seconds first = timed(stage);
     r.peak_rss = peak_rss();
@@ -257,7 +282,7 @@ std::vector<Row> run_case(const Case& c, const std::set<std::string>& stages) {
       double rays = 0;
       for (std::size_t k = 0; k < k_count; ++k) {
         const Replay replay = replay_current(mesh, *scene, settings.currents[k],
-                                             settings.current_samples, settings.seed + k);
+                                             settings.current_samples, settings.seed + k, order);
         replay_time += replay.occluded;
         rays += static_cast<double>(replay.rays);
         if (rep == 0) {
@@ -418,7 +443,7 @@ int run(int argc, char** argv) {
       threads = std::atoi(argv[++i]);
     } else {
       std::fprintf(stderr,
-                   "usage: corrode_bench [--sizes 10k,100k,1m,4m,scene] [--stages ingest,curvature,"
+                   "usage: corrode_bench [--sizes 10k,100k,1m,4m,scene,1m-shuffled] [--stages ingest,curvature,"
                    "scene,accessibility,currents,salt,fields,tendencies,seawater] [--json PATH] "
                    "[--threads N]\n");
       return 2;

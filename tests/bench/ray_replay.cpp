@@ -43,7 +43,7 @@ void parallel(std::size_t n, Body&& body) {
 }  // namespace
 
 Replay replay_accessibility(const SurfaceMesh& mesh, const RayScene& scene, double max_radius,
-                            int rays, std::uint64_t seed) {
+                            int rays, std::uint64_t seed, std::span<const std::uint32_t> order) {
   Replay out;
   out.field.assign(mesh.vertex_count(), 0.0f);
   if (max_radius == 0) return out;
@@ -61,15 +61,15 @@ Replay replay_accessibility(const SurfaceMesh& mesh, const RayScene& scene, doub
   for (std::size_t first = 0; first < mesh.vertex_count(); first += chunk) {
     const std::size_t n = std::min(chunk, mesh.vertex_count() - first);
     for (std::size_t i = 0; i < n; ++i) {
-      active[i] = length_squared(mesh.vertex_normal(first + i)) > 0;
+      active[i] = length_squared(mesh.vertex_normal(order[first + i])) > 0;
       best[i] = max_radius;
-      lift[i] = accessibility_lift(mesh, first + i, eps);
+      lift[i] = accessibility_lift(mesh, order[first + i], eps);
     }
     for (int start = 0; start < rays; start += kAccessibilityBlock) {
       const int m = std::min(kAccessibilityBlock, rays - start);
       parallel(n, [&](std::size_t i) {
         if (!active[i]) return;
-        const std::size_t v = first + i;
+        const std::size_t v = order[first + i];
         const Vec3& normal = mesh.vertex_normal(v);
         const HemisphereSampler sampler(normal, rays, seed, v);
         for (int k = 0; k < m; ++k) {
@@ -102,13 +102,13 @@ Replay replay_accessibility(const SurfaceMesh& mesh, const RayScene& scene, doub
       }
     }
     for (std::size_t i = 0; i < n; ++i)
-      if (active[i]) out.field[first + i] = static_cast<float>(best[i]);
+      if (active[i]) out.field[order[first + i]] = static_cast<float>(best[i]);
   }
   return out;
 }
 
 Replay replay_current(const SurfaceMesh& mesh, const RayScene& scene, const Current& current,
-                      int samples, std::uint64_t seed) {
+                      int samples, std::uint64_t seed, std::span<const std::uint32_t> order) {
   Replay out;
   out.field.assign(mesh.vertex_count(), 0.0f);
   const Vec3 axis = -normalized(current.direction);
@@ -130,7 +130,7 @@ Replay replay_current(const SurfaceMesh& mesh, const RayScene& scene, const Curr
   for (std::size_t first = 0; first < mesh.vertex_count(); first += chunk) {
     const std::size_t n = std::min(chunk, mesh.vertex_count() - first);
     parallel(n, [&](std::size_t i) {
-      const std::size_t v = first + i;
+      const std::size_t v = order[first + i];
       const Vec3& normal = mesh.vertex_normal(v);
       traced[i] = 0;
       away[i] = 0;
@@ -169,7 +169,7 @@ Replay replay_current(const SurfaceMesh& mesh, const RayScene& scene, const Curr
         if (!occluded[j]) field += weighted[j];
       }
       out.rays += static_cast<std::size_t>(traced[i]);
-      out.field[first + i] = static_cast<float>(field);
+      out.field[order[first + i]] = static_cast<float>(field);
     }
   }
   return out;

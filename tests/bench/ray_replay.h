@@ -1,11 +1,13 @@
 // Bare replays of the ray stages: the identical rays that compute_accessibility and
 // compute_current trace (same samplers, origins, segments, per-vertex packets), generated ahead
-// of time and handed straight to the scene's batched queries, so only tracing is timed. The
+// of time and handed straight to the scene's batched queries, in the stage's visiting order
+// (`order`, spatial_order of the mesh), so only tracing is timed. The
 // ratio of a stage's throughput to its replay's is the share of time the stage spends tracing.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "core/fields/environment_fields.h"
@@ -25,10 +27,10 @@ struct Replay {
 // Accessibility's rays block by block: each block's segments end at 2 r cos(theta) for the
 // best r found by the vertex's earlier blocks, exactly as the stage shrinks them.
 Replay replay_accessibility(const SurfaceMesh& mesh, const RayScene& scene, double max_radius,
-                            int rays, std::uint64_t seed);
+                            int rays, std::uint64_t seed, std::span<const std::uint32_t> order);
 
 // One current's shadow rays (samples facing the disk, to infinity); `closest` stays 0.
 Replay replay_current(const SurfaceMesh& mesh, const RayScene& scene, const Current& current,
-                      int samples, std::uint64_t seed);
+                      int samples, std::uint64_t seed, std::span<const std::uint32_t> order);
 
 }  // namespace corrode::bench

@@ -6,6 +6,7 @@
 
 #include "core/fields/ray_sampling.h"
 #include "core/fields/progress_chunks.h"
+#include "core/mesh/spatial_order.h"
 #include "core/util/errors.h"
 #include "core/util/parallel.h"
 
@@ -41,13 +42,16 @@ double accessibility_reach(double radius, double cos_theta, double lift) {
 
 std::vector<float> compute_accessibility(const SurfaceMesh& mesh, const RayScene& scene,
                                          double max_radius, int rays, std::uint64_t seed,
-                                         Progress::Span progress) {
+                                         Progress::Span progress,
+                                         std::span<const std::uint32_t> visit_order_given) {
   if (!std::isfinite(max_radius) || max_radius < 0)
     throw InvalidInput("accessibility: max_radius must be finite and >= 0, got " +
                        std::to_string(max_radius));
   if (rays < 1)
     throw InvalidInput("accessibility: rays must be >= 1, got " + std::to_string(rays));
 
+  std::vector<std::uint32_t> order_storage;
+  const std::span<const std::uint32_t> order = visit_order(mesh, visit_order_given, order_storage);
   std::vector<float> result(mesh.vertex_count(), 0.0f);
   const double eps = ray_epsilon(mesh);
   const float tnear = static_cast<float>(eps);
@@ -77,7 +81,8 @@ std::vector<float> compute_accessibility(const SurfaceMesh& mesh, const RayScene
     }
     result[v] = static_cast<float>(best);
   };
-  parallel_for_reporting(mesh.vertex_count(), progress, at_vertex, chunks);
+  parallel_for_reporting(
+      mesh.vertex_count(), progress, [&](std::size_t i) { at_vertex(order[i]); }, chunks);
   return result;
 }
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "core/mesh/surface_mesh.h"
@@ -15,10 +16,13 @@ namespace corrode {
 // tangent sphere by r = |x-p|^2 / (2 (x-p).N) (the sphere through p and x; d / (2 omega.N) for
 // a ray leaving p itself), so accessibility = min(max_radius, min over rays of r). The rays
 // leave from p lifted a tenth of an edge along N, so facet creases of a smooth concave surface
-// do not read as real ones. rays per vertex = `rays`.
+// do not read as real ones. rays per vertex = `rays`. Vertices are visited in visit_order
+// (spatial_order of the mesh when empty; a caller with several ray stages computes it once);
+// the result does not depend on it.
 std::vector<float> compute_accessibility(const SurfaceMesh& mesh, const RayScene& scene,
                                          double max_radius, int rays, std::uint64_t seed,
-                                         Progress::Span progress);
+                                         Progress::Span progress,
+                                         std::span<const std::uint32_t> visit_order = {});
 
 // --- the pieces of one vertex's query (shared with the benchmark's replay of the same rays) ---
 

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
+#include <span>
 #include <vector>
 
 #include "core/mesh/shape_generators.h"
@@ -162,6 +164,25 @@ TEST(Accessibility, DeterministicAcrossRunsAndThreadCounts) {
   EXPECT_EQ(*std::max_element(one.begin(), one.end()), 0.6f);
   // A different seed rotates the strata differently.
   EXPECT_NE(one, accessibility(torus, occluders, 0.6, 24, 43));
+}
+
+TEST(Accessibility, DoesNotDependOnTheVisitingOrder) {
+  const SurfaceMesh torus = shapes::torus(1.0, 0.35, 64, 24);
+  const std::vector<SurfaceMesh> occluders = {shapes::icosphere(0.5, 2)};
+  const RayScene scene(torus, occluders);
+  Progress progress;
+  const auto run = [&](std::span<const std::uint32_t> order) {
+    return compute_accessibility(torus, scene, 0.6, 24, 42,
+                                 Progress::Span(progress, 0, 1, "accessibility"), order);
+  };
+  std::vector<std::uint32_t> index_order(torus.vertex_count()), reversed;
+  std::iota(index_order.begin(), index_order.end(), 0u);
+  reversed.assign(index_order.rbegin(), index_order.rend());
+  const std::vector<float> spatial = run({});
+  EXPECT_EQ(spatial, run(index_order));
+  EXPECT_EQ(spatial, run(reversed));
+  EXPECT_EQ(spatial, accessibility(torus, occluders, 0.6, 24, 42));
+  EXPECT_THROW(run(std::span<const std::uint32_t>(index_order).first(3)), InvalidInput);
 }
 
 TEST(Accessibility, RejectsAbsurdArguments) {

@@ -8,6 +8,7 @@
 
 #include "core/fields/ray_sampling.h"
 #include "core/fields/progress_chunks.h"
+#include "core/mesh/spatial_order.h"
 #include "core/util/errors.h"
 #include "core/util/parallel.h"
 
@@ -25,7 +26,8 @@ bool finite(const Vec3& v) {
 
 std::vector<float> compute_current(const SurfaceMesh& mesh, const RayScene& scene,
                                    const Current& current, int samples, std::uint64_t seed,
-                                   Progress::Span progress) {
+                                   Progress::Span progress,
+                                   std::span<const std::uint32_t> visit_order_given) {
   if (!finite(current.direction) || length_squared(current.direction) == 0)
     throw InvalidInput("current: direction must be finite and nonzero");
   if (!std::isfinite(current.intensity) || current.intensity < 0)
@@ -50,6 +52,8 @@ std::vector<float> compute_current(const SurfaceMesh& mesh, const RayScene& scen
   const double eps = ray_epsilon(mesh);
   const float tnear = static_cast<float>(eps);
 
+  std::vector<std::uint32_t> order_storage;
+  const std::span<const std::uint32_t> order = visit_order(mesh, visit_order_given, order_storage);
   const ConeSampler cone(axis, cos_max, count, seed);
   std::vector<float> result(mesh.vertex_count(), 0.0f);
   // Few chunks: each ends in a join where threads wait for the slowest's last vertices, which
@@ -96,7 +100,8 @@ std::vector<float> compute_current(const SurfaceMesh& mesh, const RayScene& scen
     if (m > 0) flush();
     result[v] = static_cast<float>(field);
   };
-  parallel_for_reporting(mesh.vertex_count(), progress, at_vertex, chunks);
+  parallel_for_reporting(
+      mesh.vertex_count(), progress, [&](std::size_t i) { at_vertex(order[i]); }, chunks);
   return result;
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "core/fields/environment_fields.h"
@@ -15,8 +16,11 @@ namespace corrode {
 
 // D_i are `samples` stratified directions on the cone of half-angle current.spread_degrees
 // around -current.direction (the water comes from upstream), jittered per vertex from `seed`.
+// Vertices are visited in visit_order (spatial_order of the mesh when empty); the result does
+// not depend on it.
 std::vector<float> compute_current(const SurfaceMesh& mesh, const RayScene& scene,
                                    const Current& current, int samples, std::uint64_t seed,
-                                   Progress::Span progress);
+                                   Progress::Span progress,
+                                   std::span<const std::uint32_t> visit_order = {});
 
 }  // namespace corrode

@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <numbers>
+#include <numeric>
+#include <span>
 #include <vector>
 
 #include "core/mesh/shape_generators.h"
@@ -182,6 +184,25 @@ TEST(Current, DeterministicAcrossRunsAndThreadCounts) {
   EXPECT_EQ(one, two);
   EXPECT_EQ(one, current_field(torus, occluders, current, 16, 9));
   EXPECT_NE(one, current_field(torus, occluders, current, 16, 10));
+}
+
+TEST(Current, DoesNotDependOnTheVisitingOrder) {
+  const SurfaceMesh torus = shapes::torus(1.0, 0.35, 64, 24);
+  const std::vector<SurfaceMesh> occluders = {translated(shapes::icosphere(0.4, 2), {-1.5, 0, 0})};
+  const Current current{{1, 0.2, -0.3}, 1.0, 20.0};
+  const RayScene scene(torus, occluders);
+  Progress progress;
+  const auto run = [&](std::span<const std::uint32_t> order) {
+    return compute_current(torus, scene, current, 16, 9, Progress::Span(progress, 0, 1, "c"),
+                           order);
+  };
+  std::vector<std::uint32_t> index_order(torus.vertex_count()), reversed;
+  std::iota(index_order.begin(), index_order.end(), 0u);
+  reversed.assign(index_order.rbegin(), index_order.rend());
+  const std::vector<float> spatial = run({});
+  EXPECT_EQ(spatial, run(index_order));
+  EXPECT_EQ(spatial, run(reversed));
+  EXPECT_THROW(run(std::span<const std::uint32_t>(index_order).first(3)), InvalidInput);
 }
 
 TEST(Current, RejectsAbsurdArguments) {

@@ -10,6 +10,7 @@
 #include "core/fields/current.h"
 #include "core/fields/curvature.h"
 #include "core/fields/salt_noise.h"
+#include "core/mesh/spatial_order.h"
 #include "core/rays/ray_scene.h"
 #include "core/util/errors.h"
 #include "core/util/memory_budget.h"
@@ -127,13 +128,16 @@ EnvironmentFields compute_environment_fields(const SurfaceMesh& mesh,
   // One scene serves accessibility and every current.
   progress.report(bounds[1], stages[1]);
   const RayScene scene(mesh, occluders);
+  const std::vector<std::uint32_t> order = spatial_order(mesh);  // for every ray stage
   fields.accessibility = compute_accessibility(mesh, scene, fields.max_accessibility,
-                                               settings.accessibility_rays, settings.seed, span(1));
+                                               settings.accessibility_rays, settings.seed, span(1),
+                                               order);
   for (std::size_t k = 0; k < settings.currents.size(); ++k) {
     // Each current jitters its samples independently of the others.
     const std::uint64_t seed = hash_combine(settings.seed, kCurrentSeedStream, k);
     fields.current.push_back(compute_current(mesh, scene, settings.currents[k],
-                                             settings.current_samples, seed, span(2 + k)));
+                                             settings.current_samples, seed, span(2 + k),
+                                             order));
   }
 
   fields.salt = compute_salt(mesh, fields.salt_scale, settings.seed, span(stages.size() - 1));
