@@ -223,9 +223,16 @@ std::vector<Row> run_case(const Case& c, const std::set<std::string>& stages) {
   }
   std::unique_ptr<RayScene> scene;
   if (want("scene") || want("accessibility") || want("currents")) {
+    // Repeated like the other stages: the first build in a process also starts Embree's and
+    // TBB's threads (about 3 ms, half the time of a 10k build), which is no cost per vertex.
     Row r = row("scene build");
-    r.time = timed([&] { scene = std::make_unique<RayScene>(mesh, c.occluders); });
+    const auto build = [&] {
+      scene.reset();  // one scene at a time: the 4M torus's takes 300 MB
+      scene = std::make_unique<RayScene>(mesh, c.occluders);
+    };
+    const Seconds first = timed(build);
     r.peak_rss = peak_rss();
+    r.time = fastest(first, timed(repetitions(first), build));
     rows.push_back(r);
   }
   double ray_count = 0;
