@@ -57,7 +57,8 @@ struct Case {
 
 struct Row {
   std::string mesh;
-  std::size_t triangles = 0, vertices = 0;
+  std::size_t triangles = 0, vertices = 0;  // triangles of every mesh; vertices of the object
+  std::size_t all_vertices = 0;              // of the object and its occluders: the memory budget's
   std::string stage;
   Seconds time;          // the stage
   double rays = 0;       // rays traced by the stage, 0 for stages without rays
@@ -199,6 +200,8 @@ std::vector<Row> run_case(const Case& c, const std::set<std::string>& stages) {
     r.triangles = mesh.triangle_count();
     for (const SurfaceMesh& o : c.occluders) r.triangles += o.triangle_count();
     r.vertices = mesh.vertex_count();
+    r.all_vertices = r.vertices;
+    for (const SurfaceMesh& o : c.occluders) r.all_vertices += o.vertex_count();
     r.stage = std::move(stage);
     return r;
   };
@@ -223,8 +226,10 @@ std::vector<Row> run_case(const Case& c, const std::set<std::string>& stages) {
   }
   std::unique_ptr<RayScene> scene;
   if (want("scene") || want("accessibility") || want("currents")) {
-    // Repeated like the other stages: the first build in a process also starts Embree's and
-    // TBB's threads (about 3 ms, half the time of a 10k build), which is no cost per vertex.
+    // Repeated like the other stages when it is the stage asked for: the first build in a
+    // process also starts Embree's and TBB's threads and touches fresh pages (a 10k build takes
+    // 5 ms the first time, 1.3 ms after), which is no cost per vertex. Built once when the ray
+    // stages only need it, so that their peak memory is not that of the builds before.
     Row r = row("scene build");
     const auto build = [&] {
       scene.reset();  // one scene at a time: the 4M torus's takes 300 MB
@@ -232,7 +237,7 @@ std::vector<Row> run_case(const Case& c, const std::set<std::string>& stages) {
     };
     const Seconds first = timed(build);
     r.peak_rss = peak_rss();
-    r.time = fastest(first, timed(repetitions(first), build));
+    r.time = want("scene") ? fastest(first, timed(repetitions(first), build)) : first;
     rows.push_back(r);
   }
   double ray_count = 0;
@@ -394,7 +399,8 @@ void write_json(const std::string& path, int threads, const std::vector<Row>& ro
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const Row& r = rows[i];
     out << "    {\"mesh\": \"" << r.mesh << "\", \"triangles\": " << r.triangles
-        << ", \"vertices\": " << r.vertices << ", \"stage\": \"" << r.stage
+        << ", \"vertices\": " << r.vertices << ", \"all_vertices\": " << r.all_vertices
+        << ", \"stage\": \"" << r.stage
         << "\", \"seconds\": " << json_number(r.time.wall)
         << ", \"cpu_seconds\": " << json_number(r.time.cpu)
         << ", \"vertices_per_s\": " << json_number(static_cast<double>(r.vertices) / r.time.wall)

@@ -221,7 +221,8 @@ def run_blender(args, work, log, rows, comparisons):
 # --- the table and the targets ------------------------------------------------------------------
 
 def budget(row):
-    return KB * row.get("vertices", 0) + 64 * row.get("texels", 0)
+    # 1 KB for every vertex the process was handed: on the scene, the occluders' too.
+    return KB * row.get("all_vertices", row.get("vertices", 0)) + 64 * row.get("texels", 0)
 
 
 def fmt(x, spec):
@@ -248,7 +249,7 @@ def table(rows):
             if texels:
                 per_texel = (peak - KB * verts) / texels  # after the 1 KB per vertex of the budget
             elif verts:
-                per_vertex = peak / verts
+                per_vertex = peak / r.get("all_vertices", verts)
         within = None if peak is None else ("ok" if peak <= budget(r) else "OVER")
         lines.append(
             f"{r['mesh']:<20} {r.get('triangles', 0):>8} {verts:>8} {r['stage']:<22} {r['seconds']:>8.3f} "
