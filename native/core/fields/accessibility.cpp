@@ -58,31 +58,40 @@ std::vector<float> compute_accessibility(const SurfaceMesh& mesh, const RayScene
   // Few chunks: each ends in a join where threads wait for the slowest's last vertices, which
   // at 1k vertices per chunk cost a tenth of the stage on 10k-100k triangle meshes.
   const std::size_t chunks = progress_chunks(mesh.vertex_count(), kRayVerticesPerChunk);
-  const auto at_vertex = [&](std::size_t v) {
+  // One block of rays, set up once per range of vertices rather than zeroed for every vertex.
+  struct RayBlock {
+    Vec3 origins[kBlock], directions[kBlock];
+    double cos_theta[kBlock];
+    float tfar[kBlock], distance[kBlock];
+  };
+  const auto at_vertex = [&](std::size_t v, RayBlock& b) {
     const Vec3& n = mesh.vertex_normal(v);
     if (length_squared(n) == 0 || max_radius == 0) return;  // isolated vertex: no sphere
     const HemisphereSampler sampler(n, rays, seed, v);
     const double lift = accessibility_lift(mesh, v, eps);
-    const Vec3 origin = mesh.position(v) + n * lift;
-    Vec3 origins[kBlock], directions[kBlock];
-    double cos_theta[kBlock];
-    float tfar[kBlock], distance[kBlock];
-    std::fill(origins, origins + kBlock, origin);
+    std::fill(b.origins, b.origins + kBlock, mesh.position(v) + n * lift);
     double best = max_radius;
     for (int start = 0; start < rays; start += kBlock) {
       const int m = std::min(kBlock, rays - start);
       for (int k = 0; k < m; ++k) {
-        directions[k] = sampler.direction(start + k, cos_theta[k]);
-        tfar[k] = static_cast<float>(accessibility_reach(best, cos_theta[k], lift));
+        b.directions[k] = sampler.direction(start + k, b.cos_theta[k]);
+        b.tfar[k] = static_cast<float>(accessibility_reach(best, b.cos_theta[k], lift));
       }
-      scene.intersect(static_cast<std::size_t>(m), origins, directions, tnear, tfar, distance);
+      scene.intersect(static_cast<std::size_t>(m), b.origins, b.directions, tnear, b.tfar,
+                      b.distance);
       for (int k = 0; k < m; ++k)
-        if (std::isfinite(distance[k])) best = std::min(best, tangent_sphere_bound(distance[k], cos_theta[k], lift));
+        if (std::isfinite(b.distance[k]))
+          best = std::min(best, tangent_sphere_bound(b.distance[k], b.cos_theta[k], lift));
     }
     result[v] = static_cast<float>(best);
   };
-  parallel_for_reporting(
-      mesh.vertex_count(), progress, [&](std::size_t i) { at_vertex(order[i]); }, chunks);
+  parallel_ranges_reporting(
+      mesh.vertex_count(), progress,
+      [&](std::size_t begin, std::size_t end) {
+        RayBlock block;
+        for (std::size_t i = begin; i != end; ++i) at_vertex(order[i], block);
+      },
+      chunks);
   return result;
 }
 

@@ -59,7 +59,15 @@ std::vector<float> compute_current(const SurfaceMesh& mesh, const RayScene& scen
   // Few chunks: each ends in a join where threads wait for the slowest's last vertices, which
   // at 1k vertices per chunk cost a tenth of the stage on 10k-100k triangle meshes.
   const std::size_t chunks = progress_chunks(mesh.vertex_count(), kRayVerticesPerChunk);
-  const auto at_vertex = [&](std::size_t v) {
+  // One vertex's shadow rays, set up once per range of vertices: the arrays are 1 KB, and
+  // zeroing them for every vertex took a tenth of the stage on a 10k torus.
+  struct ShadowBlock {
+    Vec3 origins[kBlock], directions[kBlock];
+    double weighted[kBlock];
+    float tfar[kBlock];
+    bool occluded[kBlock];
+  };
+  const auto at_vertex = [&](std::size_t v, ShadowBlock& b) {
     const Vec3& n = mesh.vertex_normal(v);
     if (length_squared(n) == 0) return;  // isolated vertex: D . N = 0 for every sample
     const double facing = dot(axis, n);
@@ -68,21 +76,16 @@ std::vector<float> compute_current(const SurfaceMesh& mesh, const RayScene& scen
       return;
     }
     const ConeSampler::Vertex sampler = cone.at(v);
-    const Vec3 origin = mesh.position(v) + n * eps;
-    Vec3 origins[kBlock], directions[kBlock];
-    double weighted[kBlock];
-    float tfar[kBlock];
-    bool occluded[kBlock];
-    std::fill(origins, origins + kBlock, origin);
-    std::fill(tfar, tfar + kBlock, std::numeric_limits<float>::infinity());
+    std::fill(b.origins, b.origins + kBlock, mesh.position(v) + n * eps);
     // F = sum_i w_i I_f (D_i . N) S(D_i, P), seed 000 sect. 4.1; S = 1 when P faces away, so
     // those samples count negative (still water) without a shadow ray.
     double field = 0;
     int m = 0;
     auto flush = [&] {
-      scene.occluded(static_cast<std::size_t>(m), origins, directions, tnear, tfar, occluded);
+      scene.occluded(static_cast<std::size_t>(m), b.origins, b.directions, tnear, b.tfar,
+                     b.occluded);
       for (int k = 0; k < m; ++k)
-        if (!occluded[k]) field += weighted[k];
+        if (!b.occluded[k]) field += b.weighted[k];
       m = 0;
     };
     for (int i = 0; i < count; ++i) {
@@ -93,15 +96,21 @@ std::vector<float> compute_current(const SurfaceMesh& mesh, const RayScene& scen
         field += weight * intensity * c;
         continue;
       }
-      directions[m] = d;
-      weighted[m] = weight * intensity * c;
+      b.directions[m] = d;
+      b.weighted[m] = weight * intensity * c;
       if (++m == kBlock) flush();
     }
     if (m > 0) flush();
     result[v] = static_cast<float>(field);
   };
-  parallel_for_reporting(
-      mesh.vertex_count(), progress, [&](std::size_t i) { at_vertex(order[i]); }, chunks);
+  parallel_ranges_reporting(
+      mesh.vertex_count(), progress,
+      [&](std::size_t begin, std::size_t end) {
+        ShadowBlock block;
+        std::fill(block.tfar, block.tfar + kBlock, std::numeric_limits<float>::infinity());
+        for (std::size_t i = begin; i != end; ++i) at_vertex(order[i], block);
+      },
+      chunks);
   return result;
 }
 

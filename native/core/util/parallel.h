@@ -13,10 +13,12 @@
 
 namespace corrode {
 
-// Calls body(i) for every i in [0, count), in parallel, reporting through span after each chunk.
-template <class Body>
-void parallel_for_reporting(std::size_t count, Progress::Span span, Body&& body,
-                            std::size_t chunks = 64) {
+// Calls range_body(begin, end) on consecutive ranges that cover [0, count) once, in parallel,
+// reporting through span after each chunk. For bodies with scratch space to set up once per
+// range rather than once per index.
+template <class RangeBody>
+void parallel_ranges_reporting(std::size_t count, Progress::Span span, RangeBody&& range_body,
+                               std::size_t chunks = 64) {
   span.report(0.0);
   if (count == 0) {
     span.report(1.0);
@@ -26,11 +28,21 @@ void parallel_for_reporting(std::size_t count, Progress::Span span, Body&& body,
   for (std::size_t start = 0; start < count; start += chunk) {
     const std::size_t stop = std::min(count, start + chunk);
     tbb::parallel_for(tbb::blocked_range<std::size_t>(start, stop),
-                      [&](const tbb::blocked_range<std::size_t>& r) {
-                        for (std::size_t i = r.begin(); i != r.end(); ++i) body(i);
-                      });
+                      [&](const tbb::blocked_range<std::size_t>& r) { range_body(r.begin(), r.end()); });
     span.report(static_cast<double>(stop) / static_cast<double>(count));
   }
+}
+
+// Calls body(i) for every i in [0, count), in parallel, reporting through span after each chunk.
+template <class Body>
+void parallel_for_reporting(std::size_t count, Progress::Span span, Body&& body,
+                            std::size_t chunks = 64) {
+  parallel_ranges_reporting(
+      count, span,
+      [&](std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i != end; ++i) body(i);
+      },
+      chunks);
 }
 
 }  // namespace corrode
