@@ -18,6 +18,7 @@ namespace {
 // segments shrink to the best sphere so far, so later blocks traverse less of the scene
 // (blocks of 8 measured no faster: most rays on open surfaces hit nothing).
 constexpr int kBlock = 16;
+static_assert(kBlock <= kSampleBatch);
 
 }  // namespace
 
@@ -73,10 +74,9 @@ std::vector<float> compute_accessibility(const SurfaceMesh& mesh, const RayScene
     double best = max_radius;
     for (int start = 0; start < rays; start += kBlock) {
       const int m = std::min(kBlock, rays - start);
-      for (int k = 0; k < m; ++k) {
-        b.directions[k] = sampler.direction(start + k, b.cos_theta[k]);
+      sampler.directions(start, m, b.directions, b.cos_theta);
+      for (int k = 0; k < m; ++k)
         b.tfar[k] = static_cast<float>(accessibility_reach(best, b.cos_theta[k], lift));
-      }
       scene.intersect(static_cast<std::size_t>(m), b.origins, b.directions, tnear, b.tfar,
                       b.distance);
       for (int k = 0; k < m; ++k)

@@ -59,10 +59,12 @@ std::vector<float> compute_current(const SurfaceMesh& mesh, const RayScene& scen
   // Few chunks: each ends in a join where threads wait for the slowest's last vertices, which
   // at 1k vertices per chunk cost a tenth of the stage on 10k-100k triangle meshes.
   const std::size_t chunks = progress_chunks(mesh.vertex_count(), kRayVerticesPerChunk);
-  // One vertex's shadow rays, set up once per range of vertices: the arrays are 1 KB, and
-  // zeroing them for every vertex took a tenth of the stage on a 10k torus.
+  // One vertex's samples and shadow rays, set up once per range of vertices: zeroing these
+  // 1.5 KB for every vertex cost a few per cent of the stage on a 10k torus.
   struct ShadowBlock {
-    Vec3 origins[kBlock], directions[kBlock];
+    Vec3 samples[kSampleBatch];  // a batch of the sampler's directions, and their weights
+    double weights[kSampleBatch];
+    Vec3 origins[kBlock], directions[kBlock];  // the rays of those that face the surface
     double weighted[kBlock];
     float tfar[kBlock];
     bool occluded[kBlock];
@@ -88,17 +90,20 @@ std::vector<float> compute_current(const SurfaceMesh& mesh, const RayScene& scen
         if (!b.occluded[k]) field += b.weighted[k];
       m = 0;
     };
-    for (int i = 0; i < count; ++i) {
-      double weight;
-      const Vec3 d = sampler.direction(i, weight);
-      const double c = dot(d, n);
-      if (c <= 0) {
-        field += weight * intensity * c;
-        continue;
+    for (int first = 0; first < count; first += kSampleBatch) {
+      const int batch = std::min(kSampleBatch, count - first);
+      sampler.directions(first, batch, b.samples, b.weights);
+      for (int k = 0; k < batch; ++k) {
+        const Vec3& d = b.samples[k];
+        const double c = dot(d, n);
+        if (c <= 0) {
+          field += b.weights[k] * intensity * c;
+          continue;
+        }
+        b.directions[m] = d;
+        b.weighted[m] = b.weights[k] * intensity * c;
+        if (++m == kBlock) flush();
       }
-      b.directions[m] = d;
-      b.weighted[m] = weight * intensity * c;
-      if (++m == kBlock) flush();
     }
     if (m > 0) flush();
     result[v] = static_cast<float>(field);

@@ -7,6 +7,10 @@
 
 #include "core/util/random.h"
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace corrode {
 
 namespace {
@@ -25,25 +29,29 @@ int floor_sqrt(int n) {
   return r;
 }
 
-// sin and cos of 2 pi t for t >= 0, to about 2e-9: a reduction to the nearest quarter turn and
-// Taylor polynomials on [-pi/4, pi/4]. Several times cheaper than the library calls in the
-// samplers' inner loop, and made of + and * only, so every platform gets the same directions.
+// sin and cos of 2 pi t for 0 <= t < 2^31, to about 2e-9: a reduction to the nearest quarter
+// turn and Taylor polynomials on [-pi/4, pi/4]. Several times cheaper than the library calls in
+// the samplers' inner loop, and made of + and * only, so every platform gets the same
+// directions. (The samplers' turns stay far below 2^31: under 1 + 0.382 * INT_MAX.)
+constexpr double kTwoPi = 2.0 * 3.14159265358979323846;
+constexpr double kSin3 = -1.0 / 6, kSin5 = 1.0 / 120, kSin7 = -1.0 / 5040, kSin9 = 1.0 / 362880;
+constexpr double kCos2 = -0.5, kCos4 = 1.0 / 24, kCos6 = -1.0 / 720, kCos8 = 1.0 / 40320,
+                 kCos10 = -1.0 / 3628800;
+
 void sin_cos_turns(double t, double& s, double& c) {
-  const double f = t - static_cast<double>(static_cast<std::int64_t>(t));  // fraction of a turn
+  const double f = t - static_cast<double>(static_cast<std::int32_t>(t));  // fraction of a turn
   const int quarter = static_cast<int>(4.0 * f + 0.5);                    // nearest, 0..4
-  const double x = 2.0 * 3.14159265358979323846 * (f - 0.25 * quarter);
+  const double x = kTwoPi * (f - 0.25 * quarter);
   const double x2 = x * x;
-  const double sx =
-      x * (1 + x2 * (-1.0 / 6 + x2 * (1.0 / 120 + x2 * (-1.0 / 5040 + x2 * (1.0 / 362880)))));
-  const double cx = 1 + x2 * (-0.5 + x2 * (1.0 / 24 + x2 * (-1.0 / 720 +
-                    x2 * (1.0 / 40320 + x2 * (-1.0 / 3628800)))));
+  const double sx = x * (1 + x2 * (kSin3 + x2 * (kSin5 + x2 * (kSin7 + x2 * kSin9))));
+  const double cx = 1 + x2 * (kCos2 + x2 * (kCos4 + x2 * (kCos6 + x2 * (kCos8 + x2 * kCos10))));
   // Rotate by the quarter turns without branching: the quarter is random from sample to sample
-  // and a jump on it would be mispredicted most of the time.
-  static constexpr double sin_sign[4] = {1, 1, -1, -1}, cos_sign[4] = {1, -1, -1, 1};
+  // and a jump on it would be mispredicted most of the time. Signs: sine + + - -, cosine + - - +.
   const int q = quarter & 3;
   const double odd = q & 1;  // odd quarters swap sine and cosine
-  s = sin_sign[q] * (sx + odd * (cx - sx));
-  c = cos_sign[q] * (cx + odd * (sx - cx));
+  const double sin_sign = 1 - 2 * (q >> 1), cos_sign = 1 - 2 * ((q ^ (q >> 1)) & 1);
+  s = sin_sign * (sx + odd * (cx - sx));
+  c = cos_sign * (cx + odd * (sx - cx));
 }
 
 Vec3 from_frame(const Vec3& t, const Vec3& b, const Vec3& n, double cos_theta, double turns) {
@@ -51,6 +59,50 @@ Vec3 from_frame(const Vec3& t, const Vec3& b, const Vec3& n, double cos_theta, d
   double s, c;
   sin_cos_turns(turns, s, c);
   return t * (sin_theta * c) + b * (sin_theta * s) + n * cos_theta;
+}
+
+// from_frame for count samples, two at a time with SSE2: the same operations in the same order
+// as the scalar form, so the same bits (checked by ray_sampling_test).
+void from_frame(const Vec3& t, const Vec3& b, const Vec3& n, const double* cos_theta,
+                const double* turns, int count, Vec3* out) {
+  int k = 0;
+#if defined(__SSE2__)
+  const auto splat = [](double v) { return _mm_set1_pd(v); };
+  for (; k + 2 <= count; k += 2) {
+    const __m128d ct = _mm_loadu_pd(cos_theta + k), tr = _mm_loadu_pd(turns + k);
+    // max(v, 0) gives 0 for v = +-0 and for v < 0, as std::max(0.0, v) does here (v is never -0).
+    const __m128d st = _mm_sqrt_pd(_mm_max_pd(_mm_sub_pd(splat(1.0), _mm_mul_pd(ct, ct)), _mm_setzero_pd()));
+    const __m128d f = _mm_sub_pd(tr, _mm_cvtepi32_pd(_mm_cvttpd_epi32(tr)));
+    const __m128i quarter = _mm_cvttpd_epi32(_mm_add_pd(_mm_mul_pd(splat(4.0), f), splat(0.5)));
+    const __m128d x = _mm_mul_pd(splat(kTwoPi), _mm_sub_pd(f, _mm_mul_pd(splat(0.25), _mm_cvtepi32_pd(quarter))));
+    const __m128d x2 = _mm_mul_pd(x, x);
+    const auto horner = [&](__m128d acc, double coefficient) {
+      return _mm_add_pd(splat(coefficient), _mm_mul_pd(x2, acc));
+    };
+    const __m128d sx = _mm_mul_pd(x, horner(horner(horner(horner(splat(kSin9), kSin7), kSin5), kSin3), 1.0));
+    const __m128d cx = horner(horner(horner(horner(horner(splat(kCos10), kCos8), kCos6), kCos4), kCos2), 1.0);
+    const __m128i q = _mm_and_si128(quarter, _mm_set1_epi32(3));
+    const __m128d odd = _mm_cvtepi32_pd(_mm_and_si128(q, _mm_set1_epi32(1)));
+    const __m128i one = _mm_set1_epi32(1);
+    const __m128d sin_sign = _mm_cvtepi32_pd(_mm_sub_epi32(one, _mm_slli_epi32(_mm_srli_epi32(q, 1), 1)));
+    const __m128d cos_sign = _mm_cvtepi32_pd(_mm_sub_epi32(
+        one, _mm_slli_epi32(_mm_and_si128(_mm_xor_si128(q, _mm_srli_epi32(q, 1)), one), 1)));
+    const __m128d s = _mm_mul_pd(sin_sign, _mm_add_pd(sx, _mm_mul_pd(odd, _mm_sub_pd(cx, sx))));
+    const __m128d c = _mm_mul_pd(cos_sign, _mm_add_pd(cx, _mm_mul_pd(odd, _mm_sub_pd(sx, cx))));
+    const __m128d along_t = _mm_mul_pd(st, c), along_b = _mm_mul_pd(st, s);
+    alignas(16) double x_out[2], y_out[2], z_out[2];
+    const auto axis = [&](double tc, double bc, double nc) {
+      return _mm_add_pd(_mm_add_pd(_mm_mul_pd(splat(tc), along_t), _mm_mul_pd(splat(bc), along_b)),
+                        _mm_mul_pd(splat(nc), ct));
+    };
+    _mm_store_pd(x_out, axis(t.x, b.x, n.x));
+    _mm_store_pd(y_out, axis(t.y, b.y, n.y));
+    _mm_store_pd(z_out, axis(t.z, b.z, n.z));
+    out[k] = {x_out[0], y_out[0], z_out[0]};
+    out[k + 1] = {x_out[1], y_out[1], z_out[1]};
+  }
+#endif
+  for (; k < count; ++k) out[k] = from_frame(t, b, n, cos_theta[k], turns[k]);
 }
 
 }  // namespace
@@ -79,6 +131,18 @@ Vec3 HemisphereSampler::direction(int i, double& cos_theta) const {
   return from_frame(t_, b_, n_, cos_theta, rotation_ + golden_turns * i);
 }
 
+void HemisphereSampler::directions(int first, int n, Vec3* out, double* cos_theta) const {
+  constexpr double golden_turns = 0.38196601125010515;  // as in direction()
+  double turns[kSampleBatch];
+  for (int k = 0; k < n; ++k) {
+    const int i = first + k;
+    const double jitter = to_unit_double(nth_bits(start_, 2 + static_cast<std::uint64_t>(i)));
+    cos_theta[k] = 1.0 - (i + jitter) / count_;
+    turns[k] = rotation_ + golden_turns * i;
+  }
+  from_frame(t_, b_, n_, cos_theta, turns, n, out);
+}
+
 ConeSampler::ConeSampler(const Vec3& axis, double cos_theta_max, int count, std::uint64_t seed)
     : axis_(axis), cos_max_(cos_theta_max), seed_(seed), count_(count) {
   orthonormal_basis(axis_, t_, b_);
@@ -97,7 +161,8 @@ ConeSampler::Vertex ConeSampler::at(std::size_t vertex) const {
   return Vertex(*this, hash_combine(seed_, kCurrentStream, vertex));
 }
 
-Vec3 ConeSampler::direction(std::uint64_t state, int i, double& weight) const {
+void ConeSampler::polar(std::uint64_t state, int i, double& cos_theta, double& turns,
+                        double& weight) const {
   const bool long_row = i < long_cells_;
   const int cols = long_row ? long_row_ : short_row_;
   const int j = long_row ? i : i - long_cells_;
@@ -110,11 +175,23 @@ Vec3 ConeSampler::direction(std::uint64_t state, int i, double& weight) const {
   const std::uint64_t bits = nth_bits(state, 1 + static_cast<std::uint64_t>(i));
   constexpr double k2pow32 = 1.0 / 4294967296.0;
   const double u1 = (row + static_cast<double>(bits >> 32) * k2pow32) * inv_rows_;
-  const double u2 = (col + static_cast<double>(bits & 0xffffffffull) * k2pow32) * inv_cols;
+  turns = (col + static_cast<double>(bits & 0xffffffffull) * k2pow32) * inv_cols;
   // Uniform in solid angle over the disk, cos(theta) = (1 - u1) + u1 cos(theta_max) (seed 000
   // sect. 4.1), written so that a disk of zero spread gives exactly the axis.
-  const double cos_theta = 1.0 - u1 * (1.0 - cos_max_);
-  return from_frame(t_, b_, axis_, cos_theta, u2);
+  cos_theta = 1.0 - u1 * (1.0 - cos_max_);
+}
+
+Vec3 ConeSampler::direction(std::uint64_t state, int i, double& weight) const {
+  double cos_theta, turns;
+  polar(state, i, cos_theta, turns, weight);
+  return from_frame(t_, b_, axis_, cos_theta, turns);
+}
+
+void ConeSampler::directions(std::uint64_t state, int first, int n, Vec3* out,
+                             double* weight) const {
+  double cos_theta[kSampleBatch], turns[kSampleBatch];
+  for (int k = 0; k < n; ++k) polar(state, first + k, cos_theta[k], turns[k], weight[k]);
+  from_frame(t_, b_, axis_, cos_theta, turns, n, out);
 }
 
 }  // namespace corrode

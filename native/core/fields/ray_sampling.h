@@ -16,6 +16,9 @@ namespace corrode {
 inline constexpr std::uint64_t kAccessibilityStream = 0xacce55ull;
 inline constexpr std::uint64_t kCurrentStream = 0xc022e47ull;
 
+// The most samples one directions() call fills: the stages' blocks of rays.
+inline constexpr int kSampleBatch = 16;
+
 // Distance in metres by which rays start off the surface (along the vertex normal, and again as
 // tnear): far above float rounding at the mesh's coordinates, far below its edge length, so a
 // ray grazing the vertex's own triangles cannot hit them.
@@ -31,6 +34,9 @@ class HemisphereSampler {
   int count() const { return count_; }
   // Unit direction of sample i in [0, count); cos_theta = direction . n, in (0, 1].
   Vec3 direction(int i, double& cos_theta) const;
+  // Samples [first, first + n) at once, n <= kSampleBatch: the same bits as direction(),
+  // two at a time where the CPU has SSE2.
+  void directions(int first, int n, Vec3* out, double* cos_theta) const;
 
  private:
   Vec3 n_, t_, b_;
@@ -54,6 +60,10 @@ class ConeSampler {
     // Unit direction of sample i in [0, count); weight = its cell's share of the disk (the
     // weights sum to 1; all 1/count when count is a square).
     Vec3 direction(int i, double& weight) const { return cone_.direction(state_, i, weight); }
+    // Samples [first, first + n) at once, n <= kSampleBatch: the same bits as direction().
+    void directions(int first, int n, Vec3* out, double* weight) const {
+      cone_.directions(state_, first, n, out, weight);
+    }
 
    private:
     friend class ConeSampler;
@@ -65,6 +75,9 @@ class ConeSampler {
 
  private:
   Vec3 direction(std::uint64_t state, int i, double& weight) const;
+  // Sample i's cos(theta) about the axis and azimuth in turns, and its weight.
+  void polar(std::uint64_t state, int i, double& cos_theta, double& turns, double& weight) const;
+  void directions(std::uint64_t state, int first, int n, Vec3* out, double* weight) const;
 
   Vec3 axis_, t_, b_;
   double cos_max_;

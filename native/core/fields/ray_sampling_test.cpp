@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <numbers>
 
 #include "core/mesh/shape_generators.h"
@@ -67,6 +69,56 @@ TEST(RaySampling, ConeOfZeroSpreadIsItsAxis) {
   EXPECT_EQ(d.y, axis.y);
   EXPECT_EQ(d.z, axis.z);
   EXPECT_EQ(w, 1.0);
+}
+
+// The batched forms (two samples at a time with SSE2) must give the per-sample bits: the fields
+// are compared bit for bit across builds and thread counts.
+void expect_same_bits(const Vec3& a, const Vec3& b, const char* what, int i) {
+  EXPECT_EQ(std::memcmp(&a, &b, sizeof(Vec3)), 0)
+      << what << " sample " << i << ": " << a.x << " " << a.y << " " << a.z << " against " << b.x
+      << " " << b.y << " " << b.z;
+}
+
+TEST(RaySampling, HemisphereBatchesGiveThePerSampleBits) {
+  for (const Vec3& normal : {Vec3{0, 0, 1}, normalized(Vec3{0.3, -0.5, 0.8}), Vec3{-1, 0, 0}}) {
+    for (int count : {1, 3, 16, 32, 37, 500}) {
+      const HemisphereSampler sampler(normal, count, 11, 1234);
+      for (int first = 0; first < count; first += kSampleBatch) {
+        const int n = std::min(kSampleBatch, count - first);
+        Vec3 batch[kSampleBatch];
+        double cos_batch[kSampleBatch];
+        sampler.directions(first, n, batch, cos_batch);
+        for (int k = 0; k < n; ++k) {
+          double c;
+          expect_same_bits(batch[k], sampler.direction(first + k, c), "hemisphere", first + k);
+          EXPECT_EQ(std::memcmp(&c, &cos_batch[k], sizeof c), 0);
+        }
+      }
+    }
+  }
+}
+
+TEST(RaySampling, ConeBatchesGiveThePerSampleBits) {
+  const Vec3 axis = normalized(Vec3{-1, 2, 0.5});
+  for (double degrees : {0.0, 5.0, 15.0, 60.0}) {
+    for (int count : {1, 2, 7, 16, 30}) {
+      const ConeSampler cone(axis, std::cos(degrees * std::numbers::pi / 180), count, 8);
+      for (std::size_t vertex : {0u, 4u, 99999u}) {
+        const ConeSampler::Vertex sampler = cone.at(vertex);
+        for (int first = 0; first < count; first += kSampleBatch) {
+          const int n = std::min(kSampleBatch, count - first);
+          Vec3 batch[kSampleBatch];
+          double weights[kSampleBatch];
+          sampler.directions(first, n, batch, weights);
+          for (int k = 0; k < n; ++k) {
+            double w;
+            expect_same_bits(batch[k], sampler.direction(first + k, w), "cone", first + k);
+            EXPECT_EQ(w, weights[k]);
+          }
+        }
+      }
+    }
+  }
 }
 
 TEST(RaySampling, EpsilonIsFarBelowTheEdgesAndAboveFloatRounding) {
