@@ -1,5 +1,6 @@
 // spatial_order: the mesh's vertices cell by cell along a Morton (Z-order) curve through a
-// 32^3 grid over its bounding box, so that vertices visited one after the other lie close.
+// grid over its bounding box (32^3 cells, fewer on meshes of fewer vertices), so that vertices
+// visited one after the other lie close.
 //
 // Per-vertex ray stages visit vertices in this order: the rays of neighbouring vertices go
 // through the same BVH nodes, which then stay in cache. The order a mesh arrives in is whatever
@@ -19,7 +20,8 @@
 namespace corrode {
 
 // A permutation of [0, vertex_count): vertex indices sorted by the Morton code of their cell in
-// a 32^3 grid over the bounds, ties in index order. Depends only on the positions.
+// a grid of 2^(3b) cells over the bounds (b = 5, or the largest b with 2^(3b) <= vertex count),
+// ties in index order. Depends only on the positions.
 std::vector<std::uint32_t> spatial_order(const SurfaceMesh& mesh);
 
 // The order a stage visits the vertices in: `given` when not empty (it must have one entry per

@@ -51,11 +51,11 @@ TEST(SpatialOrder, IsAPermutationThatWalksInSmallSteps) {
   std::vector<std::uint32_t> index_order(mesh.vertex_count());
   std::iota(index_order.begin(), index_order.end(), 0u);
   // In index order consecutive vertices are anywhere on the torus (about 1.4 m apart on
-  // average); in cell order they are mostly within one cell (a 32nd of the box's extent).
+  // average); in cell order they are mostly within one cell (16^3 cells for its 7,200 vertices).
   const double shuffled_step = mean_step(mesh, index_order);
   const double curve_step = mean_step(mesh, order);
   EXPECT_GT(shuffled_step, 1.0);
-  EXPECT_LT(curve_step, mesh.bounding_diagonal() / 32);
+  EXPECT_LT(curve_step, 0.1 * shuffled_step);
 }
 
 TEST(SpatialOrder, KeepsAnOrderedMeshInIndexOrderWithinACell) {
