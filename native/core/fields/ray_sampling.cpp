@@ -123,23 +123,23 @@ HemisphereSampler::HemisphereSampler(const Vec3& n, int count, std::uint64_t see
   rotation_ = to_unit_double(nth_bits(start_, 1));
 }
 
-Vec3 HemisphereSampler::direction(int i, double& cos_theta) const {
+void HemisphereSampler::polar(int i, double& cos_theta, double& turns) const {
   // Golden-angle azimuths spread consecutive strata around the normal (spherical Fibonacci).
   constexpr double golden_turns = 0.38196601125010515;  // (3 - sqrt 5) / 2
   const double jitter = to_unit_double(nth_bits(start_, 2 + static_cast<std::uint64_t>(i)));
   cos_theta = 1.0 - (i + jitter) / count_;
-  return from_frame(t_, b_, n_, cos_theta, rotation_ + golden_turns * i);
+  turns = rotation_ + golden_turns * i;
+}
+
+Vec3 HemisphereSampler::direction(int i, double& cos_theta) const {
+  double turns;
+  polar(i, cos_theta, turns);
+  return from_frame(t_, b_, n_, cos_theta, turns);
 }
 
 void HemisphereSampler::directions(int first, int n, Vec3* out, double* cos_theta) const {
-  constexpr double golden_turns = 0.38196601125010515;  // as in direction()
   double turns[kSampleBatch];
-  for (int k = 0; k < n; ++k) {
-    const int i = first + k;
-    const double jitter = to_unit_double(nth_bits(start_, 2 + static_cast<std::uint64_t>(i)));
-    cos_theta[k] = 1.0 - (i + jitter) / count_;
-    turns[k] = rotation_ + golden_turns * i;
-  }
+  for (int k = 0; k < n; ++k) polar(first + k, cos_theta[k], turns[k]);
   from_frame(t_, b_, n_, cos_theta, turns, n, out);
 }
 

@@ -39,6 +39,9 @@ class HemisphereSampler {
   void directions(int first, int n, Vec3* out, double* cos_theta) const;
 
  private:
+  // Sample i's cos(theta) about the normal and azimuth in turns.
+  void polar(int i, double& cos_theta, double& turns) const;
+
   Vec3 n_, t_, b_;
   int count_;
   std::uint64_t start_;  // state of corrode::Random(seed, stream, vertex)
