@@ -42,7 +42,6 @@
 #include "core/rays/ray_scene.h"
 #include "core/seawater/simulation/seawater_simulation.h"
 #include "core/seawater/tendency.h"
-#include "core/util/random.h"
 #include "ray_replay.h"
 #include "stopwatch.h"
 
@@ -104,22 +103,6 @@ SurfaceMesh translated(const SurfaceMesh& mesh, const Vec3& offset) {
   return SurfaceMesh(std::move(positions), mesh.triangles());
 }
 
-// The mesh with its vertices in a fixed pseudo-random order (Fisher-Yates on mix64), as meshes
-// that were remeshed, decimated or imported often arrive: what the stages' spatial visiting
-// order is for.
-SurfaceMesh shuffled(const SurfaceMesh& mesh) {
-  const std::size_t n = mesh.vertex_count();
-  std::vector<std::uint32_t> slot(n);
-  for (std::size_t v = 0; v < n; ++v) slot[v] = static_cast<std::uint32_t>(v);
-  for (std::size_t i = n; i > 1; --i) std::swap(slot[i - 1], slot[mix64(i) % i]);
-  std::vector<Vec3> positions(n);
-  for (std::size_t v = 0; v < n; ++v) positions[slot[v]] = mesh.position(v);
-  std::vector<Triangle> triangles = mesh.triangles();
-  for (Triangle& t : triangles)
-    for (std::uint32_t& v : t) v = slot[v];
-  return SurfaceMesh(std::move(positions), std::move(triangles));
-}
-
 // Tori of 2 * major * minor triangles (tube radius 0.35 of the ring radius), and a scene: the
 // 100k torus among four other generated objects that shadow it and bound its accessibility (a
 // sphere in its hole, a box beside it, an ellipsoid above, the ground plane under it).
@@ -130,7 +113,7 @@ Case make_case(const std::string& size) {
   if (size == "1m") return {"torus 1m", shapes::torus(1.0, 0.35, 1000, 500), {}};
   if (size == "4m") return {"torus 4m", shapes::torus(1.0, 0.35, 2000, 1000), {}};
   if (size == "1m-shuffled")
-    return {"torus 1m shuffled", shuffled(shapes::torus(1.0, 0.35, 1000, 500)), {}};
+    return {"torus 1m shuffled", shapes::with_shuffled_vertices(shapes::torus(1.0, 0.35, 1000, 500)), {}};
   if (size == "scene")
     return {"scene 5 objects", shapes::torus(1.0, 0.35, 316, 158),
             {shapes::icosphere(0.5, 5), translated(shapes::box(0.6, 3.0, 1.5, 30), {1.9, 0, 0}),

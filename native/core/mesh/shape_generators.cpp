@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/util/errors.h"
+#include "core/util/random.h"
 
 namespace corrode::shapes {
 namespace {
@@ -222,6 +223,19 @@ SurfaceMesh slotted_block(double width, double depth, double length, double cell
     for (std::size_t s = 0; s + 1 < n; ++s)
       add_quad(triangles, index(j * n + s), index(j * n + s + 1), index((j + 1) * n + s + 1),
                index((j + 1) * n + s));
+  return SurfaceMesh(std::move(positions), std::move(triangles));
+}
+
+SurfaceMesh with_shuffled_vertices(const SurfaceMesh& mesh) {
+  const std::size_t n = mesh.vertex_count();
+  std::vector<std::uint32_t> slot(n);
+  for (std::size_t v = 0; v < n; ++v) slot[v] = static_cast<std::uint32_t>(v);
+  for (std::size_t i = n; i > 1; --i) std::swap(slot[i - 1], slot[mix64(i) % i]);
+  std::vector<Vec3> positions(n);
+  for (std::size_t v = 0; v < n; ++v) positions[slot[v]] = mesh.position(v);
+  std::vector<Triangle> triangles = mesh.triangles();
+  for (Triangle& t : triangles)
+    for (std::uint32_t& v : t) v = slot[v];
   return SurfaceMesh(std::move(positions), std::move(triangles));
 }
 

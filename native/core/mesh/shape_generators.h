@@ -23,5 +23,8 @@ SurfaceMesh plane(double size, std::size_t cells);
 // flanges at z = depth reaching 2*width beyond each wall; extruded along Y over |y| <= length/2,
 // gridded at about `cell` metres. Normals point out of the solid (up, and into the slot).
 SurfaceMesh slotted_block(double width, double depth, double length, double cell);
+// The same mesh with its vertices renumbered in a fixed pseudo-random order (Fisher-Yates on
+// mix64), as remeshed, decimated or imported meshes often arrive; triangles keep their order.
+SurfaceMesh with_shuffled_vertices(const SurfaceMesh& mesh);
 
 }  // namespace corrode::shapes

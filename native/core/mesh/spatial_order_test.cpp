@@ -8,7 +8,6 @@
 
 #include "core/mesh/shape_generators.h"
 #include "core/util/errors.h"
-#include "core/util/random.h"
 
 namespace corrode {
 namespace {
@@ -31,17 +30,7 @@ double mean_step(const SurfaceMesh& mesh, const std::vector<std::uint32_t>& orde
 
 // The torus with its vertices renumbered at random, as imported meshes often come.
 SurfaceMesh shuffled_torus() {
-  const SurfaceMesh torus = shapes::torus(1.0, 0.35, 120, 60);
-  const std::size_t n = torus.vertex_count();
-  std::vector<std::uint32_t> slot(n);
-  std::iota(slot.begin(), slot.end(), 0u);
-  for (std::size_t i = n; i > 1; --i) std::swap(slot[i - 1], slot[mix64(i) % i]);
-  std::vector<Vec3> positions(n);
-  for (std::size_t v = 0; v < n; ++v) positions[slot[v]] = torus.position(v);
-  std::vector<Triangle> triangles = torus.triangles();
-  for (Triangle& t : triangles)
-    for (std::uint32_t& v : t) v = slot[v];
-  return SurfaceMesh(std::move(positions), std::move(triangles));
+  return shapes::with_shuffled_vertices(shapes::torus(1.0, 0.35, 120, 60));
 }
 
 TEST(SpatialOrder, IsAPermutationThatWalksInSmallSteps) {
