@@ -7,6 +7,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "core/atmospheric/law/law_increment.h"
 #include "core/atmospheric/walk/texel_lists.h"
 #include "core/util/errors.h"
 #include "core/util/random.h"
@@ -46,7 +47,8 @@ int poisson(double limit, Random& random) {
 class Walk {
  public:
   Walk(const TexelSurface& surface, const StartPointSampler& sampler, const CorrosionLaw& law, const WalkSettings& s)
-      : surface_(surface), sampler_(sampler), law_(law), s_(s), walk_random_(s.seed, kWalkStream),
+      : surface_(surface), sampler_(sampler), law_(law), s_(s), increment_(law, s.time_step, s.thickness * kIronDensity),
+        walk_random_(s.seed, kWalkStream),
         start_random_(s.seed, kStartStream), lists_(surface.count()) {
     const std::size_t n = surface.count();
     cell_.resize(n);
@@ -173,8 +175,7 @@ class Walk {
   double delta_at(double loss, double pitting, double uniform) const {
     const double scale = s_.galvanic_factor * pitting;
     const double mass = loss * kIronDensity / scale;  // w(t_local) by definition of t_local
-    const double t_local = law_.years_for_mass(mass);
-    const double dm = scale * (law_.mass_per_area(t_local + s_.time_step) - mass);
+    const double dm = scale * increment_(mass);       // w(t_local + Δt) - w(t_local)
     const double u = 1.0 - s_.delta_spread + 2.0 * s_.delta_spread * uniform;
     return dm / kIronDensity * u;
   }
@@ -379,6 +380,7 @@ class Walk {
   const StartPointSampler& sampler_;
   const CorrosionLaw& law_;
   const WalkSettings& s_;
+  const LawIncrement increment_;  // the law over one step from a texel's loss, tabulated
   Random walk_random_, start_random_;
   WalkResult r_;
   TexelLists lists_;  // the frontier and the interior
