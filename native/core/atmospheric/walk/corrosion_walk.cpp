@@ -1,6 +1,7 @@
 #include "core/atmospheric/walk/corrosion_walk.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -171,13 +172,13 @@ class Walk {
   // runs the law `pitting` times deeper (the pitting factor: deepest pit / mean loss), so its
   // local time is that of a texel with 1/pitting of its loss and its increments shrink with depth
   // the way the law's do, rather than digging pitting x δ(0) at every visit.
-  double delta(std::uint32_t i, double pitting = 1.0) { return delta_at(cell_[i].loss, pitting, walk_random_.uniform()); }
-  double delta_at(double loss, double pitting, double uniform) const {
-    const double scale = s_.galvanic_factor * pitting;
-    const double mass = loss * kIronDensity / scale;  // w(t_local) by definition of t_local
-    const double dm = scale * increment_(mass);       // w(t_local + Δt) - w(t_local)
+  double delta(std::uint32_t i, bool pit = false) { return delta_at(cell_[i].loss, pit, walk_random_.uniform()); }
+  double delta_at(double loss, bool pit, double uniform) const {
+    const LossScale& k = loss_scale_[pit ? 1 : 0];
+    const double mass = loss * k.mass_per_loss;  // w(t_local) by definition of t_local
+    const double dm = increment_(mass);          // w(t_local + Δt) - w(t_local)
     const double u = 1.0 - s_.delta_spread + 2.0 * s_.delta_spread * uniform;
-    return dm / kIronDensity * u;
+    return dm * k.loss_per_mass * u;
   }
 
   // Deepening in sweeps. Each iteration deepens a random texel of the interior, so over
@@ -203,10 +204,10 @@ class Walk {
     const auto swept_loss = [&](std::size_t k, std::uint64_t stream, double limit, int& count) {
       Random random(s_.seed, stream, k);
       count = poisson(limit, random);
-      const double pitting = cell_[k].pit ? s_.pitting_factor : 1.0;
+      const bool pit = cell_[k].pit != 0;
       double loss = cell_[k].loss;
       for (int v = 0; v < count && loss < s_.thickness; ++v)
-        loss = std::min(s_.thickness, loss + delta_at(loss, pitting, random.uniform()));
+        loss = std::min(s_.thickness, loss + delta_at(loss, pit, random.uniform()));
       return loss;
     };
     double lambda = wanted_lambda;
@@ -279,7 +280,7 @@ class Walk {
   bool deepen_one() {
     if (done() || interior_size() == 0) return false;
     const std::uint32_t p = lists_.at(TexelLists::kInterior, walk_random_.below(interior_size()));
-    deepen(p, cell_[p].pit ? delta(p, s_.pitting_factor) : delta(p));
+    deepen(p, delta(p, cell_[p].pit != 0));
     return true;
   }
 
@@ -381,6 +382,15 @@ class Walk {
   const CorrosionLaw& law_;
   const WalkSettings& s_;
   const LawIncrement increment_;  // the law over one step from a texel's loss, tabulated
+  // Loss (metres) to the mass per area the law runs on and back: the galvanic factor g runs the
+  // law g times faster (w = loss rho / g), a pit the pitting factor times deeper; [1] for pits.
+  // Products rather than quotients: a visit's chain of dependent operations is its cost.
+  struct LossScale {
+    double mass_per_loss, loss_per_mass;
+  };
+  const std::array<LossScale, 2> loss_scale_{LossScale{kIronDensity / s_.galvanic_factor, s_.galvanic_factor / kIronDensity},
+                                             LossScale{kIronDensity / (s_.galvanic_factor * s_.pitting_factor),
+                                                       s_.galvanic_factor * s_.pitting_factor / kIronDensity}};
   Random walk_random_, start_random_;
   WalkResult r_;
   TexelLists lists_;  // the frontier and the interior
