@@ -169,9 +169,9 @@ class Walk {
 
   // δ of texel i (seed 001 "calculating δ"): local time from its loss under the (galvanically
   // accelerated) law, the law's increment over the next time step, randomised around it. A pit
-  // runs the law `pitting` times deeper (the pitting factor: deepest pit / mean loss), so its
-  // local time is that of a texel with 1/pitting of its loss and its increments shrink with depth
-  // the way the law's do, rather than digging pitting x δ(0) at every visit.
+  // (`pit`) runs the law the pitting factor p deeper (p = deepest pit / mean loss), so its local
+  // time is that of a texel with 1/p of its loss and its increments shrink with depth the way
+  // the law's do, rather than digging p x δ(0) at every visit.
   double delta(std::uint32_t i, bool pit = false) { return delta_at(cell_[i].loss, pit, walk_random_.uniform()); }
   double delta_at(double loss, bool pit, double uniform) const {
     const LossScale& k = loss_scale_[pit ? 1 : 0];
