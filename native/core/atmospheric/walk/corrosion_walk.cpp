@@ -387,10 +387,9 @@ class Walk {
   // Products rather than quotients: a visit's chain of dependent operations is its cost.
   struct LossScale {
     double mass_per_loss, loss_per_mass;
+    explicit LossScale(double scale) : mass_per_loss(kIronDensity / scale), loss_per_mass(scale / kIronDensity) {}
   };
-  const std::array<LossScale, 2> loss_scale_{LossScale{kIronDensity / s_.galvanic_factor, s_.galvanic_factor / kIronDensity},
-                                             LossScale{kIronDensity / (s_.galvanic_factor * s_.pitting_factor),
-                                                       s_.galvanic_factor * s_.pitting_factor / kIronDensity}};
+  const std::array<LossScale, 2> loss_scale_{LossScale(s_.galvanic_factor), LossScale(s_.galvanic_factor * s_.pitting_factor)};
   Random walk_random_, start_random_;
   WalkResult r_;
   TexelLists lists_;  // the frontier and the interior
