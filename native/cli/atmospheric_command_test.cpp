@@ -18,6 +18,7 @@
 #include "core/atmospheric/law/corrosion_law.h"
 #include "core/bake/channel_packing.h"
 #include "core/util/errors.h"
+#include "testing/scratch_path.h"
 
 namespace corrode::cli {
 namespace {
@@ -26,7 +27,7 @@ namespace {
 class TempDir {
  public:
   explicit TempDir(const std::string& name)
-      : path_(std::filesystem::temp_directory_path() / ("corrode_cli_test_" + name)) {
+      : path_(scratch_path(name)) {
     std::filesystem::remove_all(path_);
     std::filesystem::create_directories(path_);
   }

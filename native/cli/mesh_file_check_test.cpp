@@ -11,12 +11,13 @@
 
 #include "cli/mesh_file.h"
 #include "core/util/errors.h"
+#include "testing/scratch_path.h"
 
 namespace corrode::cli {
 namespace {
 
 std::string write_temp(const std::string& name, const std::string& bytes) {
-  const std::string path = (std::filesystem::temp_directory_path() / ("corrode_check_test_" + name)).string();
+  const std::string path = scratch_path(name);
   std::ofstream(path, std::ios::binary) << bytes;
   return path;
 }
@@ -123,10 +124,11 @@ TEST(MeshFileCheckObj, FaceIndicesExistAboveTheFace) {
 }
 
 TEST(MeshFileCheckObj, MaterialLibraryIsARegularFileOrNone) {
-  const std::filesystem::path folder = std::filesystem::temp_directory_path() / "corrode_check_test_mtl_folder";
+  const std::filesystem::path folder = scratch_path("mtl_folder");
+  const std::string library = folder.filename().string();  // beside the OBJ, in the same folder
   std::filesystem::create_directories(folder);
-  expect_refused("mtl.obj", "mtllib corrode_check_test_mtl_folder\n" + kTriangleObj + "f 1 2 3\n",
-                 "mtllib 'corrode_check_test_mtl_folder' is not a regular file");
+  expect_refused("mtl.obj", "mtllib " + library + "\n" + kTriangleObj + "f 1 2 3\n",
+                 "mtllib '" + library + "' is not a regular file");
   std::filesystem::remove(folder);
   expect_refused("mtl_kernel.obj", "mtllib ../../../../../../../proc/self/status\n" + kTriangleObj + "f 1 2 3\n",
                  "is not a regular file");

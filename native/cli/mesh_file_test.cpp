@@ -9,12 +9,13 @@
 #include <vector>
 
 #include "core/util/errors.h"
+#include "testing/scratch_path.h"
 
 namespace corrode::cli {
 namespace {
 
 std::string write_temp(const std::string& name, const std::string& text) {
-  const std::string path = (std::filesystem::temp_directory_path() / ("corrode_cli_test_" + name)).string();
+  const std::string path = scratch_path(name);
   std::ofstream(path) << text;
   return path;
 }

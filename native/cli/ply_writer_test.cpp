@@ -14,12 +14,13 @@
 #include "cli/mesh_file.h"
 #include "core/mesh/shape_generators.h"
 #include "core/util/errors.h"
+#include "testing/scratch_path.h"
 
 namespace corrode::cli {
 namespace {
 
 std::string temp_path(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / ("corrode_cli_test_" + name)).string();
+  return scratch_path(name);
 }
 
 // Splits a PLY file into its header lines and the binary body.

@@ -10,13 +10,14 @@
 #include <filesystem>
 
 #include "core/util/errors.h"
+#include "testing/scratch_path.h"
 
 namespace corrode {
 namespace {
 
 TEST(ExrWriter, ChannelsRoundTripAndTheBottomRowIsTheLastScanline) {
   TexelImage image{3, 2, {"hematite", "loss"}, {{1, 2, 3, 4, 5, 6}, {0.5f, 0.5f, 0.5f, 9, 9, 9}}};
-  const auto path = (std::filesystem::temp_directory_path() / "corrode_exr_writer_test.exr").string();
+  const auto path = scratch_path("exr_writer_test.exr");
   write_exr(path, image);
   Imf::InputFile file(path.c_str());
   const Imath::Box2i window = file.header().dataWindow();
@@ -48,7 +49,7 @@ TEST(ExrWriter, TallImagesFlipAcrossBlocksAndColourChannelsKeepTheirNames) {
   std::vector<float> r(static_cast<std::size_t>(w * h)), y(r.size(), 0.5f);
   for (int row = 0; row < h; ++row)
     for (int x = 0; x < w; ++x) r[static_cast<std::size_t>(row * w + x)] = static_cast<float>(row);
-  const auto path = (std::filesystem::temp_directory_path() / "corrode_exr_tall.exr").string();
+  const auto path = scratch_path("exr_tall.exr");
   write_exr(path, w, h, {{"R", r.data()}, {"G", y.data()}, {"B", y.data()}}, ExrOptions{2, 1});
   Imf::InputFile file(path.c_str());
   EXPECT_NE(file.header().channels().findChannel("R"), nullptr);

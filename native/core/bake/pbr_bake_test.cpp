@@ -9,13 +9,14 @@
 
 #include "core/atmospheric/surface/uv_test_meshes.h"
 #include "core/util/errors.h"
+#include "testing/scratch_path.h"
 
 namespace corrode {
 namespace {
 
 struct Folder {
   std::filesystem::path path;
-  explicit Folder(const char* name) : path(std::filesystem::temp_directory_path() / name) {
+  explicit Folder(const char* name) : path(scratch_path(name)) {
     std::filesystem::remove_all(path);
     std::filesystem::create_directories(path);
   }

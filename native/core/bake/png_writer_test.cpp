@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/util/errors.h"
+#include "testing/scratch_path.h"
 
 namespace corrode {
 namespace {
@@ -59,7 +60,7 @@ ReadBack read_png(const std::string& path) {
   return out;
 }
 
-std::string temp(const char* name) { return (std::filesystem::temp_directory_path() / name).string(); }
+std::string temp(const char* name) { return scratch_path(name); }
 
 TEST(PngWriter, SixteenBitGreyRowsFlippedSoTheBottomRowIsLast) {
   const std::vector<float> plane{0, 0.5f, 1, /* row 1 */ 0.25f, 2, -1};

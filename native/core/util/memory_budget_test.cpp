@@ -10,9 +10,21 @@
 namespace corrode {
 namespace {
 
+// CORRODE_MEMORY_LIMIT_MIB set for one test, and unset however the test ends.
+struct MemoryLimit {
+  explicit MemoryLimit(const char* mib) { EXPECT_EQ(setenv("CORRODE_MEMORY_LIMIT_MIB", mib, 1), 0); }
+  MemoryLimit(const MemoryLimit&) = delete;
+  MemoryLimit& operator=(const MemoryLimit&) = delete;
+  ~MemoryLimit() { unsetenv("CORRODE_MEMORY_LIMIT_MIB"); }
+};
+
 TEST(MemoryBudget, WhatFitsPassesWhatDoesNotIsRefusedWithSizesAndAdvice) {
+  // The machine's own figure moves between two reads as other processes allocate, so the
+  // message is checked against a fixed limit below it.
+  ASSERT_GT(available_memory_bytes(), std::size_t{256} << 20);
+  const MemoryLimit limit("256");
   const std::size_t available = available_memory_bytes();
-  ASSERT_GT(available, 0u);
+  ASSERT_EQ(available, std::size_t{256} << 20);
   EXPECT_NO_THROW(check_memory_budget(available / 4, "a small request", "none"));
   try {
     check_memory_budget(2 * available, "a 2x request", "ask for less");
