@@ -4,7 +4,6 @@
 #include <tbb/global_control.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -205,16 +204,23 @@ TEST(SurfaceGraph, RefusesBadSettings) {
   EXPECT_THROW(SurfaceGraph(mesh, s), InvalidInput);
 }
 
-TEST(SurfaceGraph, MillionTrianglesSampleQuickly) {
-  const auto mesh = shapes::torus(1.0, 0.3, 1000, 500);
-  ASSERT_EQ(mesh.triangle_count(), 1000000u);
-  const auto t0 = std::chrono::steady_clock::now();
-  const SurfaceGraph g(mesh);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("1M-triangle torus: %zu nodes, h = %.4f m, mean degree %.2f, %.3f s\n",
-              g.node_count(), g.spacing(), g.mean_degree(), seconds);
-  // Generous bound: the machine running the suite may be busy; typical figures are far lower.
-  EXPECT_LT(seconds, 3.0);
+// A million triangles, far more than nodes, at the default spacing: sampled as evenly and as
+// densely as a coarse mesh of the same torus. (Its speed is a benchmark's business:
+// corrode_bench's "seawater" stages.)
+TEST(SurfaceGraph, MillionTrianglesSampleLikeACoarseMesh) {
+  const auto fine = shapes::torus(1.0, 0.3, 1000, 500);
+  ASSERT_EQ(fine.triangle_count(), 1000000u);
+  const auto coarse = shapes::torus(1.0, 0.3, 96, 32);
+  const SurfaceGraph g(fine), reference(coarse);
+  std::printf("1M-triangle torus: %zu nodes, h = %.4f m, mean degree %.2f; 6k: %zu nodes\n", g.node_count(),
+              g.spacing(), g.mean_degree(), reference.node_count());
+  EXPECT_DOUBLE_EQ(g.spacing(), fine.bounding_diagonal() / 200.0);
+  EXPECT_GT(evenly_spaced_fraction(g), 0.95);
+  const double density = static_cast<double>(g.node_count()) * g.spacing() * g.spacing() / mesh_area(fine);
+  EXPECT_GT(density, 0.6);
+  EXPECT_LT(density, 0.8);
+  EXPECT_NEAR(static_cast<double>(g.node_count()) / static_cast<double>(reference.node_count()), 1.0, 0.05);
+  EXPECT_NEAR(g.mean_degree() / reference.mean_degree(), 1.0, 0.10);
 }
 
 }  // namespace
