@@ -46,7 +46,10 @@ void deflate_with_igzip(const unsigned char* data, std::size_t size, bool last, 
   // Incompressible input grows by a stored block's header per 64 KiB at most.
   std::vector<unsigned char>& output = scratch_output(size + size / 1024 + 1024);
   std::vector<unsigned char>& level_buffer = igzip_level_buffer(level);
-  isal_zstream z;
+  // Zeroed first: isal_deflate_stateless_init sets only some fields, and igzip reads others
+  // (valgrind: "depends on uninitialised value" from this stack object). What an earlier call on
+  // the thread had left there then changed the bytes of the next pieces.
+  isal_zstream z{};
   isal_deflate_stateless_init(&z);
   z.next_in = const_cast<unsigned char*>(data);
   z.avail_in = static_cast<std::uint32_t>(size);

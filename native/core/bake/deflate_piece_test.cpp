@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <optional>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 #if defined(__x86_64__)
@@ -94,6 +95,26 @@ TEST(DeflatePiece, LeavesNoUpperVectorStateBehind) {
     deflate_piece(data.data(), data.size(), true, level, piece);
     const std::optional<bool> in_use = upper_vector_state_in_use();
     EXPECT_FALSE(*in_use) << "level " << level;
+  }
+}
+
+// The same bytes on a thread that deflated other pieces before as on a fresh one. (The stream
+// object igzip works in is zeroed before each piece; without that, valgrind reports igzip
+// reading uninitialised fields of it, and pieces deflated after other work on a thread came out
+// different. This test does not recreate that thread's stack: valgrind is the check for it.)
+TEST(DeflatePiece, TheBytesDoNotDependOnWhatTheThreadDeflatedBefore) {
+  const std::vector<unsigned char> data = sample_bytes(300000);
+  for (int level : {1, 2, 3}) {
+    DeflatedPiece fresh;
+    std::thread([&] { deflate_piece(data.data(), data.size(), false, level, fresh); }).join();
+    for (std::size_t small : {16, 384, 4000}) {
+      DeflatedPiece before, after;
+      std::thread([&] {
+        for (int k = 0; k < 3; ++k) deflate_piece(data.data() + 1000 * k, small, k == 2, level, before);
+        deflate_piece(data.data(), data.size(), false, level, after);
+      }).join();
+      EXPECT_EQ(after.bytes, fresh.bytes) << "level " << level << ", after pieces of " << small << " bytes";
+    }
   }
 }
 
