@@ -35,6 +35,7 @@
 #include "core/fields/current.h"
 #include "core/fields/curvature.h"
 #include "core/fields/environment_fields.h"
+#include "core/fields/ray_sharing.h"
 #include "core/fields/salt_noise.h"
 #include "core/mesh/mesh_arrays.h"
 #include "core/mesh/shape_generators.h"
@@ -227,12 +228,18 @@ std::vector<Row> run_case(const Case& c, const std::set<std::string>& stages) {
   // The stages' visiting order, for the replays (the stages compute their own, timed).
   const std::vector<std::uint32_t> order =
       want("accessibility") || want("currents") ? spatial_order(mesh) : std::vector<std::uint32_t>{};
+  // And the rays the stages share on dense meshes (core/fields/ray_sharing.h), for the replays.
+  const RaySharing sharing = order.empty() ? RaySharing{} : plan_ray_sharing(mesh, order, max_radius);
   if (want("accessibility")) {
     Row r = row("accessibility");
     std::vector<float> field;
+    // As compute_environment_fields runs it: the visiting order and the sharing plan made in
+    // the stage (the fields make them once for every ray stage).
     auto stage = [&] {
+      const std::vector<std::uint32_t> visit = spatial_order(mesh);
+      const RaySharing plan = plan_ray_sharing(mesh, visit, max_radius);
       field = compute_accessibility(mesh, *scene, max_radius, settings.accessibility_rays,
-                                    settings.seed, span("accessibility"));
+                                    settings.seed, span("accessibility"), visit, &plan);
     };
     // Stage and replay alternate so that load from elsewhere falls on both alike.
     const Seconds first = timed(stage);
@@ -241,8 +248,12 @@ std::vector<Row> run_case(const Case& c, const std::set<std::string>& stages) {
     r.time = r.raw = r.raw_occluded = kNever;
     for (int k = 0; k < reps; ++k) {
       r.time = fastest(r.time, timed(stage));
-      const Replay replay = replay_accessibility(mesh, *scene, max_radius,
-                                                 settings.accessibility_rays, settings.seed, order);
+      const Replay replay = sharing.active()
+                                ? replay_accessibility_shared(mesh, *scene, max_radius,
+                                                              settings.accessibility_rays, settings.seed,
+                                                              order, sharing)
+                                : replay_accessibility(mesh, *scene, max_radius,
+                                                       settings.accessibility_rays, settings.seed, order);
       r.raw = fastest(r.raw, replay.closest);
       r.raw_occluded = fastest(r.raw_occluded, replay.occluded);
       r.rays = static_cast<double>(replay.rays);
@@ -263,9 +274,10 @@ std::vector<Row> run_case(const Case& c, const std::set<std::string>& stages) {
     // The visiting order computed once for the three, as compute_environment_fields does.
     auto stage = [&] {
       const std::vector<std::uint32_t> visit = spatial_order(mesh);
+      const RaySharing plan = plan_ray_sharing(mesh, visit, max_radius);
       for (std::size_t k = 0; k < k_count; ++k)
         fields[k] = compute_current(mesh, *scene, settings.currents[k], settings.current_samples,
-                                    settings.seed + k, span("current"), visit);
+                                    settings.seed + k, span("current"), visit, &plan);
     };
     const Seconds first = timed(stage);
     r.peak_rss = peak_rss();
@@ -276,8 +288,12 @@ std::vector<Row> run_case(const Case& c, const std::set<std::string>& stages) {
       Seconds replay_time;
       double rays = 0;
       for (std::size_t k = 0; k < k_count; ++k) {
-        const Replay replay = replay_current(mesh, *scene, settings.currents[k],
-                                             settings.current_samples, settings.seed + k, order);
+        const Replay replay =
+            sharing.active()
+                ? replay_current_shared(mesh, *scene, settings.currents[k], settings.current_samples,
+                                        settings.seed + k, order, sharing)
+                : replay_current(mesh, *scene, settings.currents[k], settings.current_samples,
+                                 settings.seed + k, order);
         replay_time += replay.occluded;
         rays += static_cast<double>(replay.rays);
         if (rep == 0) {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/fields/environment_fields.h"
+#include "core/fields/ray_sharing.h"
 #include "core/mesh/surface_mesh.h"
 #include "core/rays/ray_scene.h"
 #include "stopwatch.h"
@@ -32,5 +33,14 @@ Replay replay_accessibility(const SurfaceMesh& mesh, const RayScene& scene, doub
 // One current's shadow rays (samples facing the disk, to infinity); `closest` stays 0.
 Replay replay_current(const SurfaceMesh& mesh, const RayScene& scene, const Current& current,
                       int samples, std::uint64_t seed, std::span<const std::uint32_t> order);
+
+// The same with a ray sharing plan (core/fields/ray_sharing.h): each vertex's own class of
+// samples, then the samples its ring left untraced, in the stage's blocks and groups.
+Replay replay_accessibility_shared(const SurfaceMesh& mesh, const RayScene& scene, double max_radius,
+                                   int rays, std::uint64_t seed, std::span<const std::uint32_t> order,
+                                   const RaySharing& plan);
+Replay replay_current_shared(const SurfaceMesh& mesh, const RayScene& scene, const Current& current,
+                             int samples, std::uint64_t seed, std::span<const std::uint32_t> order,
+                             const RaySharing& plan);
 
 }  // namespace corrode::bench

@@ -264,7 +264,10 @@ def table(rows):
 
 
 def scaling(rows, sizes):
-    """Per field stage: microseconds per vertex at each torus size and the max/min ratio."""
+    """Per field stage: microseconds per vertex at each torus size, the max/min ratio, and the
+    growth: the largest ratio of a larger torus's time per vertex to a smaller one's. The target
+    is on the growth, because a stage whose cost per vertex falls on dense meshes (the ray stages
+    share rays there, core/fields/ray_sharing.h) scales better than linearly, not worse."""
     tori = [s for s in TORUS_SIZES if s in sizes]
     out = {}
     for stage in [n for key in FIELD_STAGES for n in ROW_OF_STAGE[key]]:
@@ -273,7 +276,10 @@ def scaling(rows, sizes):
             if r["kind"] == "fields" and r["stage"] == stage and r["size"] in tori:
                 per[r["size"]] = 1e6 * r["seconds"] / r["vertices"]
         if len(per) >= 2:
-            out[stage.strip()] = {"us_per_vertex": per, "ratio": max(per.values()) / min(per.values())}
+            ordered = [per[t] for t in tori if t in per]
+            growth = max(ordered[j] / ordered[i] for i in range(len(ordered)) for j in range(i + 1, len(ordered)))
+            out[stage.strip()] = {"us_per_vertex": per, "ratio": max(per.values()) / min(per.values()),
+                                  "growth": growth}
     return out
 
 
@@ -323,8 +329,8 @@ def targets(rows, scale, sizes):
     for stage, s in scale.items():
         if stage.startswith("seawater") or stage == "beyond fields":
             continue  # the surface graph's spacing follows the mesh's size, not its tessellation
-        check(f"{stage}: time per vertex {'-'.join(s['us_per_vertex'])} within 1.5x", s["ratio"] <= 1.5,
-              f"{s['ratio']:.2f}x")
+        check(f"{stage}: time per vertex {'-'.join(s['us_per_vertex'])} grows at most 1.5x", s["growth"] <= 1.5,
+              f"{s['growth']:.2f}x (max/min {s['ratio']:.2f}x)")
     return results
 
 
@@ -338,7 +344,7 @@ def report(args, rows, extra):
         say("\ntime per vertex (us) by torus size")
         for stage, s in scale.items():
             cells = "  ".join(f"{k}: {v:8.3f}" for k, v in s["us_per_vertex"].items())
-            say(f"  {stage:<16} {cells}   max/min {s['ratio']:.2f}x")
+            say(f"  {stage:<16} {cells}   max/min {s['ratio']:.2f}x  growth {s.get('growth', s['ratio']):.2f}x")
     say("\ntargets")
     for t in results:
         say(f"  {'PASS' if t['pass'] else 'FAIL'}  {t['target']}: {t['value']}")

@@ -2,12 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "core/fields/ray_sampling.h"
+#include "core/fields/ray_sharing.h"
 #include "core/fields/progress_chunks.h"
 #include "core/mesh/spatial_order.h"
 #include "core/util/errors.h"
+#include "core/util/large_buffer.h"
 #include "core/util/parallel.h"
 
 namespace corrode {
@@ -41,15 +44,93 @@ double accessibility_reach(double radius, double cos_theta, double lift) {
   return 2.0 * radius * cos_theta + std::sqrt(2.0 * radius * lift);
 }
 
+namespace {
+
+// One block of rays, set up once per range of vertices rather than zeroed for every vertex.
+struct RayBlock {
+  Vec3 origins[kBlock], directions[kBlock];
+  double cos_theta[kBlock];
+  float tfar[kBlock], distance[kBlock];
+};
+
+// Where one vertex's rays start.
+struct RayOrigin {
+  Vec3 p, n, origin;
+  double lift = 0;
+  bool active = false;  // false for an isolated vertex or a zero cap: no sphere
+};
+
+bool has_sphere(const SurfaceMesh& mesh, std::size_t v, double max_radius) {
+  return length_squared(mesh.vertex_normal(v)) > 0 && max_radius > 0;
+}
+
+RayOrigin ray_origin(const SurfaceMesh& mesh, std::size_t v, double eps, double max_radius) {
+  RayOrigin o;
+  o.p = mesh.position(v);
+  o.n = mesh.vertex_normal(v);
+  o.active = has_sphere(mesh, v, max_radius);
+  if (!o.active) return o;
+  o.lift = accessibility_lift(mesh, v, eps);
+  o.origin = o.p + o.n * o.lift;
+  return o;
+}
+
+// Traces samples first, first + stride, ... (count of them) from o, each block's segments cut
+// to where a hit could still lower `best`, and returns the new best; on_hit(x) sees every hit.
+template <class OnHit>
+double trace_samples(const RayScene& scene, const HemisphereSampler& sampler, const RayOrigin& o,
+                     float tnear, double best, int first, int stride, int count, RayBlock& b,
+                     OnHit&& on_hit) {
+  std::fill(b.origins, b.origins + kBlock, o.origin);
+  for (int start = 0; start < count; start += kBlock) {
+    const int m = std::min(kBlock, count - start);
+    sampler.directions(first + start * stride, m, b.directions, b.cos_theta, stride);
+    for (int k = 0; k < m; ++k)
+      b.tfar[k] = static_cast<float>(accessibility_reach(best, b.cos_theta[k], o.lift));
+    scene.intersect(static_cast<std::size_t>(m), b.origins, b.directions, tnear, b.tfar, b.distance);
+    for (int k = 0; k < m; ++k) {
+      if (!std::isfinite(b.distance[k])) continue;
+      best = std::min(best, tangent_sphere_bound(b.distance[k], b.cos_theta[k], o.lift));
+      on_hit(o.origin + b.directions[k] * static_cast<double>(b.distance[k]));
+    }
+  }
+  return best;
+}
+
+struct HitPoint {
+  float x, y, z;
+};
+
+// The hit points of every vertex's own samples, for its neighbours to bound their spheres with.
+// Left unwritten until the first pass writes each vertex's entries on the thread that traces
+// it (large ones on huge pages: fresh pages cost more than the work on a virtual machine).
+struct SharedHits {
+  LargeVector<std::size_t> start;    // per vertex, into points (room for all its own samples)
+  LargeVector<std::uint8_t> count;   // hits found (<= kMaxSharedSamples)
+  LargeVector<std::uint8_t> traced;  // samples traced
+  LargeVector<HitPoint> points;
+};
+
+}  // namespace
+
+double sphere_bound_through(const Vec3& p, const Vec3& n, const Vec3& x) {
+  const Vec3 q = x - p;
+  const double along = dot(q, n);
+  return along > 0 ? length_squared(q) / (2.0 * along) : std::numeric_limits<double>::infinity();
+}
+
 std::vector<float> compute_accessibility(const SurfaceMesh& mesh, const RayScene& scene,
                                          double max_radius, int rays, std::uint64_t seed,
                                          Progress::Span progress,
-                                         std::span<const std::uint32_t> visit_order_given) {
+                                         std::span<const std::uint32_t> visit_order_given,
+                                         const RaySharing* sharing) {
   if (!std::isfinite(max_radius) || max_radius < 0)
     throw InvalidInput("accessibility: max_radius must be finite and >= 0, got " +
                        std::to_string(max_radius));
   if (rays < 1)
     throw InvalidInput("accessibility: rays must be >= 1, got " + std::to_string(rays));
+  if (sharing && sharing->factor.size() != mesh.vertex_count())
+    throw InvalidInput("accessibility: the ray sharing plan is for another mesh");
 
   std::vector<std::uint32_t> order_storage;
   const std::span<const std::uint32_t> order = visit_order(mesh, visit_order_given, order_storage);
@@ -59,40 +140,96 @@ std::vector<float> compute_accessibility(const SurfaceMesh& mesh, const RayScene
   // Few chunks: each ends in a join where threads wait for the slowest's last vertices, which
   // at 1k vertices per chunk cost a tenth of the stage on 10k-100k triangle meshes.
   const std::size_t chunks = progress_chunks(mesh.vertex_count(), kRayVerticesPerChunk);
-  // One block of rays, set up once per range of vertices rather than zeroed for every vertex.
-  struct RayBlock {
-    Vec3 origins[kBlock], directions[kBlock];
-    double cos_theta[kBlock];
-    float tfar[kBlock], distance[kBlock];
-  };
-  const auto at_vertex = [&](std::size_t v, RayBlock& b) {
-    const Vec3& n = mesh.vertex_normal(v);
-    if (length_squared(n) == 0 || max_radius == 0) return;  // isolated vertex: no sphere
-    const HemisphereSampler sampler(n, rays, seed, v);
-    const double lift = accessibility_lift(mesh, v, eps);
-    std::fill(b.origins, b.origins + kBlock, mesh.position(v) + n * lift);
-    double best = max_radius;
-    for (int start = 0; start < rays; start += kBlock) {
-      const int m = std::min(kBlock, rays - start);
-      sampler.directions(start, m, b.directions, b.cos_theta);
-      for (int k = 0; k < m; ++k)
-        b.tfar[k] = static_cast<float>(accessibility_reach(best, b.cos_theta[k], lift));
-      scene.intersect(static_cast<std::size_t>(m), b.origins, b.directions, tnear, b.tfar,
-                      b.distance);
-      for (int k = 0; k < m; ++k)
-        if (std::isfinite(b.distance[k]))
-          best = std::min(best, tangent_sphere_bound(b.distance[k], b.cos_theta[k], lift));
-    }
-    result[v] = static_cast<float>(best);
-  };
+  const auto no_hit_kept = [](const Vec3&) {};
+
+  if (!sharing || !sharing->active() || rays > kMaxSharedSamples) {
+    parallel_ranges_reporting(
+        mesh.vertex_count(), progress,
+        [&](std::size_t begin, std::size_t end) {
+          RayBlock block;
+          for (std::size_t i = begin; i != end; ++i) {
+            const std::size_t v = order[i];
+            const RayOrigin o = ray_origin(mesh, v, eps, max_radius);
+            if (!o.active) continue;
+            const HemisphereSampler sampler(o.n, rays, seed, v);
+            result[v] = static_cast<float>(
+                trace_samples(scene, sampler, o, tnear, max_radius, 0, 1, rays, block, no_hit_kept));
+          }
+        },
+        chunks);
+    return result;
+  }
+
+  // Shared rays (ray_sharing.h). First pass: each vertex traces its own class of samples and
+  // keeps its hit points.
+  const RaySharing& plan = *sharing;
+  const std::size_t n = mesh.vertex_count();
+  SharedHits hits;
+  hits.start.resize(n + 1);
+  hits.start[0] = 0;
+  for (std::size_t v = 0; v < n; ++v)
+    hits.start[v + 1] = hits.start[v] + static_cast<std::size_t>(plan.own_count(v, rays));
+  hits.count.resize(n);
+  hits.traced.resize(n);
+  hits.points.resize(hits.start[n]);
   parallel_ranges_reporting(
-      mesh.vertex_count(), progress,
+      n, progress.head(0.6),
       [&](std::size_t begin, std::size_t end) {
         RayBlock block;
-        for (std::size_t i = begin; i != end; ++i) at_vertex(order[i], block);
+        for (std::size_t i = begin; i != end; ++i) {
+          const std::size_t v = order[i];
+          hits.count[v] = hits.traced[v] = 0;
+          const RayOrigin o = ray_origin(mesh, v, eps, max_radius);
+          if (!o.active) continue;
+          const HemisphereSampler sampler(o.n, rays, seed, v);
+          const int own = plan.own_count(v, rays);
+          HitPoint* kept = hits.points.data() + hits.start[v];
+          int found = 0;
+          result[v] = static_cast<float>(trace_samples(
+              scene, sampler, o, tnear, max_radius, plan.own_sample(v, 0), plan.factor[v], own, block,
+              [&](const Vec3& x) {
+                kept[found++] = {static_cast<float>(x.x), static_cast<float>(x.y), static_cast<float>(x.z)};
+              }));
+          hits.count[v] = static_cast<std::uint8_t>(found);
+          hits.traced[v] = static_cast<std::uint8_t>(own);
+        }
       },
       chunks);
-  return result;
+  // Second pass: the ring's hits bound each sphere too; a vertex whose ring traced fewer samples
+  // than it would have traces its other classes itself.
+  std::vector<float> shared(n, 0.0f);
+  parallel_ranges_reporting(
+      n, progress.tail(0.6),
+      [&](std::size_t begin, std::size_t end) {
+        RayBlock block;
+        for (std::size_t i = begin; i != end; ++i) {
+          const std::size_t v = order[i];
+          if (!has_sphere(mesh, v, max_radius)) continue;
+          const Vec3& p = mesh.position(v);
+          const Vec3& normal = mesh.vertex_normal(v);
+          double best = result[v];
+          int traced = hits.traced[v];
+          for (std::uint32_t u : mesh.vertex_neighbours(v)) {
+            traced += hits.traced[u];
+            const HitPoint* x = hits.points.data() + hits.start[u];
+            for (int h = 0; h < hits.count[u]; ++h)
+              best = std::min(best, sphere_bound_through(p, normal, Vec3{x[h].x, x[h].y, x[h].z}));
+          }
+          if (traced < rays) {
+            const RayOrigin o = ray_origin(mesh, v, eps, max_radius);
+            const HemisphereSampler sampler(o.n, rays, seed, v);
+            const int k = plan.factor[v];
+            for (int c = 0; c < k; ++c) {
+              if (c == plan.own_sample(v, 0)) continue;
+              const int count = c < rays ? (rays - 1 - c) / k + 1 : 0;
+              best = trace_samples(scene, sampler, o, tnear, best, c, k, count, block, no_hit_kept);
+            }
+          }
+          shared[v] = static_cast<float>(best);
+        }
+      },
+      chunks);
+  return shared;
 }
 
 }  // namespace corrode

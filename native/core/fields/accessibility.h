@@ -6,6 +6,7 @@
 #include <span>
 #include <vector>
 
+#include "core/fields/ray_sharing.h"
 #include "core/mesh/surface_mesh.h"
 #include "core/rays/ray_scene.h"
 #include "core/util/progress.h"
@@ -18,11 +19,14 @@ namespace corrode {
 // leave from p lifted a tenth of an edge along N, so facet creases of a smooth concave surface
 // do not read as real ones. rays per vertex = `rays`. Vertices are visited in visit_order
 // (spatial_order of the mesh when empty; a caller with several ray stages computes it once);
-// the result does not depend on it.
+// the result does not depend on it. With a sharing plan (ray_sharing.h, made for this mesh),
+// vertices of dense regions trace a class of their samples and take their ring's hits for the
+// rest; without one, or with more than kMaxSharedSamples rays, every vertex traces them all.
 std::vector<float> compute_accessibility(const SurfaceMesh& mesh, const RayScene& scene,
                                          double max_radius, int rays, std::uint64_t seed,
                                          Progress::Span progress,
-                                         std::span<const std::uint32_t> visit_order = {});
+                                         std::span<const std::uint32_t> visit_order = {},
+                                         const RaySharing* sharing = nullptr);
 
 // --- the pieces of one vertex's query (shared with the benchmark's replay of the same rays) ---
 
@@ -35,6 +39,9 @@ double accessibility_lift(const SurfaceMesh& mesh, std::size_t v, double epsilon
 // Radius of the sphere tangent at p (normal N) through the hit x = p + lift*N + distance*omega,
 // cos_theta = omega.N: |x-p|^2 / (2 (x-p).N) (Miller 1994).
 double tangent_sphere_bound(double distance, double cos_theta, double lift);
+// The same radius for any surface point x: the sphere tangent at p (unit normal n) through x,
+// +inf when x lies on or below the tangent plane (it bounds nothing).
+double sphere_bound_through(const Vec3& p, const Vec3& n, const Vec3& x);
 // Ray length beyond which no hit can bound the sphere below `radius` (the ray's tfar).
 double accessibility_reach(double radius, double cos_theta, double lift);
 

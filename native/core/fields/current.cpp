@@ -1,6 +1,7 @@
 #include "core/fields/current.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -10,6 +11,7 @@
 #include "core/fields/progress_chunks.h"
 #include "core/mesh/spatial_order.h"
 #include "core/util/errors.h"
+#include "core/util/large_buffer.h"
 #include "core/util/parallel.h"
 
 namespace corrode {
@@ -17,6 +19,9 @@ namespace corrode {
 namespace {
 
 constexpr int kBlock = 16;  // shadow rays per scene call, in packets within the narrow cone
+// Vertices whose rays share scene calls where rays are shared: about 2 rays each on the bench's
+// 1M torus, so 8 fill two packets of 8.
+constexpr std::size_t kGroup = 8;
 
 bool finite(const Vec3& v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
@@ -27,7 +32,8 @@ bool finite(const Vec3& v) {
 std::vector<float> compute_current(const SurfaceMesh& mesh, const RayScene& scene,
                                    const Current& current, int samples, std::uint64_t seed,
                                    Progress::Span progress,
-                                   std::span<const std::uint32_t> visit_order_given) {
+                                   std::span<const std::uint32_t> visit_order_given,
+                                   const RaySharing* sharing) {
   if (!finite(current.direction) || length_squared(current.direction) == 0)
     throw InvalidInput("current: direction must be finite and nonzero");
   if (!std::isfinite(current.intensity) || current.intensity < 0)
@@ -38,6 +44,8 @@ std::vector<float> compute_current(const SurfaceMesh& mesh, const RayScene& scen
                        std::to_string(current.spread_degrees));
   if (samples < 1)
     throw InvalidInput("current: samples must be >= 1, got " + std::to_string(samples));
+  if (sharing && sharing->factor.size() != mesh.vertex_count())
+    throw InvalidInput("current: the ray sharing plan is for another mesh");
 
   // D_i point from P towards the disk the water comes from: upstream, against the flow.
   const Vec3 axis = -normalized(current.direction);
@@ -108,14 +116,174 @@ std::vector<float> compute_current(const SurfaceMesh& mesh, const RayScene& scen
     if (m > 0) flush();
     result[v] = static_cast<float>(field);
   };
+  if (!sharing || !sharing->active() || count > kMaxSharedSamples) {
+    parallel_ranges_reporting(
+        mesh.vertex_count(), progress,
+        [&](std::size_t begin, std::size_t end) {
+          ShadowBlock block;
+          std::fill(block.tfar, block.tfar + kBlock, std::numeric_limits<float>::infinity());
+          for (std::size_t i = begin; i != end; ++i) at_vertex(order[i], block);
+        },
+        chunks);
+    return result;
+  }
+
+  // Shared rays (ray_sharing.h). A vertex traces a few rays of its own there, so the rays of a
+  // group of vertices consecutive in the visiting order go to Embree together, keeping its
+  // packets full; fixed groups, so which rays share a packet does not depend on the threads.
+  const RaySharing& plan = *sharing;
+  const std::size_t n = mesh.vertex_count();
+  const std::size_t groups = (n + kGroup - 1) / kGroup;
+  const std::size_t group_chunks = progress_chunks(groups, kRayVerticesPerChunk / kGroup);
+  const auto faces_away = [&](const Vec3& normal) {
+    return length_squared(normal) == 0 || dot(axis, normal) <= -sin_max;
+  };
+  // Rays of the group waiting for a scene call, each with the vertex (slot in the group) and
+  // sample it belongs to and its weighted term.
+  struct GroupRays {
+    Vec3 origins[kBlock], directions[kBlock];
+    float tfar[kBlock];
+    bool occluded[kBlock];
+    int slot[kBlock], sample[kBlock];
+    double weighted[kBlock];
+    int m = 0;
+    GroupRays() { std::fill(tfar, tfar + kBlock, std::numeric_limits<float>::infinity()); }
+  };
+  const auto trace = [&](GroupRays& g, auto&& on_result) {
+    scene.occluded(static_cast<std::size_t>(g.m), g.origins, g.directions, tnear, g.tfar, g.occluded);
+    for (int k = 0; k < g.m; ++k) on_result(k, !g.occluded[k]);
+    g.m = 0;
+  };
+
+  // First pass: each vertex takes its own class of samples: those facing away from its surface
+  // count at once (still water), the others are traced; it keeps which it traced, which saw the
+  // current, and the two sums of its own samples' terms (each in sample order).
+  // One block, untouched until the first pass writes each vertex's entry on the thread that
+  // traces it (on huge pages from 8 MiB: fresh pages cost more than the work on a virtual machine).
+  struct OwnSamples {
+    std::uint64_t traced, open;  // bit s: sample s traced, and seeing the current
+    double still, lit;           // sums of the terms of own samples facing away, and traced and lit
+  };
+  LargeVector<OwnSamples> own_samples(n);
   parallel_ranges_reporting(
-      mesh.vertex_count(), progress,
+      groups, progress.head(0.5),
       [&](std::size_t begin, std::size_t end) {
-        ShadowBlock block;
-        std::fill(block.tfar, block.tfar + kBlock, std::numeric_limits<float>::infinity());
-        for (std::size_t i = begin; i != end; ++i) at_vertex(order[i], block);
+        GroupRays g;
+        Vec3 directions[kSampleBatch];
+        double weights[kSampleBatch];
+        const auto record = [&](int k, bool lit) {
+          OwnSamples& o = own_samples[order[g.slot[k]]];
+          o.traced |= std::uint64_t{1} << g.sample[k];
+          if (!lit) return;
+          o.open |= std::uint64_t{1} << g.sample[k];
+          o.lit += g.weighted[k];
+        };
+        for (std::size_t i = begin * kGroup, stop = std::min(n, end * kGroup); i < stop; ++i) {
+          const std::size_t v = order[i];
+          own_samples[v] = {0, 0, 0.0, 0.0};
+          const Vec3& normal = mesh.vertex_normal(v);
+          if (faces_away(normal)) continue;
+          const ConeSampler::Vertex sampler = cone.at(v);
+          const Vec3 origin = mesh.position(v) + normal * eps;
+          const int own = plan.own_count(v, count), k = plan.factor[v];
+          for (int first = 0; first < own; first += kSampleBatch) {
+            const int batch = std::min(kSampleBatch, own - first);
+            const int s0 = plan.own_sample(v, first);
+            sampler.directions(s0, batch, directions, weights, k);
+            for (int j = 0; j < batch; ++j) {
+              const double c = dot(directions[j], normal);
+              const double weighted = weights[j] * intensity * c;
+              if (c <= 0) {
+                own_samples[v].still += weighted;
+                continue;
+              }
+              g.origins[g.m] = origin;
+              g.directions[g.m] = directions[j];
+              g.slot[g.m] = static_cast<int>(i);
+              g.sample[g.m] = s0 + j * k;
+              g.weighted[g.m] = weighted;
+              if (++g.m == kBlock) trace(g, record);
+            }
+          }
+          if ((i + 1) % kGroup == 0 && g.m > 0) trace(g, record);
+        }
+        if (g.m > 0) trace(g, record);
       },
-      chunks);
+      group_chunks);
+  // Second pass: the other classes, class by class, each sample's visibility the mean of the
+  // ring's traced ones, else a ray of the vertex's own (traced with the group's).
+  parallel_ranges_reporting(
+      groups, progress.tail(0.5),
+      [&](std::size_t begin, std::size_t end) {
+        GroupRays g;
+        Vec3 directions[kSampleBatch];
+        double weights[kSampleBatch];
+        std::uint8_t seen[kMaxSharedSamples], lit[kMaxSharedSamples];
+        // Per vertex of the group: its sum over its own and borrowed samples, and apart from it (so that
+        // the order of the sum does not depend on when a block is traced) its rays of this pass.
+        double field[kGroup], filled[kGroup];
+        std::size_t group_first = 0;
+        const auto add = [&](int k, bool shone) {
+          if (shone) filled[g.slot[k] - group_first] += g.weighted[k];
+        };
+        for (std::size_t i = begin * kGroup, stop = std::min(n, end * kGroup); i < stop; ++i) {
+          if (i % kGroup == 0) group_first = i;
+          const std::size_t v = order[i];
+          double& f = field[i - group_first];
+          f = filled[i - group_first] = 0;
+          const Vec3& normal = mesh.vertex_normal(v);
+          if (length_squared(normal) > 0 && dot(axis, normal) <= -sin_max) f = intensity * dot(axis, normal) * mean_cos;
+          if (!faces_away(normal)) {
+            const OwnSamples& mine_so_far = own_samples[v];
+            f = mine_so_far.still + mine_so_far.lit;
+            // How many of the ring traced each sample v did not, and how many of those saw the current.
+            std::fill(seen, seen + count, 0);
+            std::fill(lit, lit + count, 0);
+            for (std::uint32_t u : mesh.vertex_neighbours(v)) {
+              const OwnSamples& theirs = own_samples[u];
+              for (std::uint64_t bits = theirs.traced & ~mine_so_far.traced; bits != 0; bits &= bits - 1) {
+                const int s = std::countr_zero(bits);
+                ++seen[s];
+                lit[s] += static_cast<std::uint8_t>((theirs.open >> s) & 1);
+              }
+            }
+            const ConeSampler::Vertex sampler = cone.at(v);
+            const Vec3 origin = mesh.position(v) + normal * eps;
+            const int k = plan.factor[v], mine = plan.own_sample(v, 0);
+            for (int c0 = 0; c0 < k; ++c0) {
+              if (c0 == mine) continue;
+              const int in_class = c0 < count ? (count - 1 - c0) / k + 1 : 0;
+              for (int first = 0; first < in_class; first += kSampleBatch) {
+                const int batch = std::min(kSampleBatch, in_class - first);
+                const int s0 = c0 + first * k;
+                sampler.directions(s0, batch, directions, weights, k);
+                for (int j = 0; j < batch; ++j) {
+                  const int s = s0 + j * k;
+                  const double c = dot(directions[j], normal);
+                  const double weighted = weights[j] * intensity * c;
+                  if (c <= 0) {
+                    f += weighted;  // S = 1 facing away: still water, no ray
+                  } else if (seen[s] > 0) {
+                    f += weighted * lit[s] / seen[s];
+                  } else {
+                    g.origins[g.m] = origin;
+                    g.directions[g.m] = directions[j];
+                    g.slot[g.m] = static_cast<int>(i);
+                    g.weighted[g.m] = weighted;
+                    if (++g.m == kBlock) trace(g, add);
+                  }
+                }
+              }
+            }
+          }
+          if ((i + 1) % kGroup == 0 || i + 1 == stop) {
+            if (g.m > 0) trace(g, add);
+            for (std::size_t j = group_first; j <= i; ++j)
+              result[order[j]] = static_cast<float>(field[j - group_first] + filled[j - group_first]);
+          }
+        }
+      },
+      group_chunks);
   return result;
 }
 

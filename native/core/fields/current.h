@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/fields/environment_fields.h"
+#include "core/fields/ray_sharing.h"
 #include "core/mesh/surface_mesh.h"
 #include "core/rays/ray_scene.h"
 #include "core/util/progress.h"
@@ -17,10 +18,13 @@ namespace corrode {
 // D_i are `samples` stratified directions on the cone of half-angle current.spread_degrees
 // around -current.direction (the water comes from upstream), jittered per vertex from `seed`.
 // Vertices are visited in visit_order (spatial_order of the mesh when empty); the result does
-// not depend on it.
+// not depend on it. With a sharing plan (ray_sharing.h, made for this mesh), vertices of dense
+// regions trace a class of the samples and take the rest's visibility from their ring; without
+// one, or with more than kMaxSharedSamples samples, every vertex traces them all.
 std::vector<float> compute_current(const SurfaceMesh& mesh, const RayScene& scene,
                                    const Current& current, int samples, std::uint64_t seed,
                                    Progress::Span progress,
-                                   std::span<const std::uint32_t> visit_order = {});
+                                   std::span<const std::uint32_t> visit_order = {},
+                                   const RaySharing* sharing = nullptr);
 
 }  // namespace corrode

@@ -137,9 +137,9 @@ Vec3 HemisphereSampler::direction(int i, double& cos_theta) const {
   return from_frame(t_, b_, n_, cos_theta, turns);
 }
 
-void HemisphereSampler::directions(int first, int n, Vec3* out, double* cos_theta) const {
+void HemisphereSampler::directions(int first, int n, Vec3* out, double* cos_theta, int stride) const {
   double turns[kSampleBatch];
-  for (int k = 0; k < n; ++k) polar(first + k, cos_theta[k], turns[k]);
+  for (int k = 0; k < n; ++k) polar(first + k * stride, cos_theta[k], turns[k]);
   from_frame(t_, b_, n_, cos_theta, turns, n, out);
 }
 
@@ -187,10 +187,10 @@ Vec3 ConeSampler::direction(std::uint64_t state, int i, double& weight) const {
   return from_frame(t_, b_, axis_, cos_theta, turns);
 }
 
-void ConeSampler::directions(std::uint64_t state, int first, int n, Vec3* out,
-                             double* weight) const {
+void ConeSampler::directions(std::uint64_t state, int first, int n, Vec3* out, double* weight,
+                             int stride) const {
   double cos_theta[kSampleBatch], turns[kSampleBatch];
-  for (int k = 0; k < n; ++k) polar(state, first + k, cos_theta[k], turns[k], weight[k]);
+  for (int k = 0; k < n; ++k) polar(state, first + k * stride, cos_theta[k], turns[k], weight[k]);
   from_frame(t_, b_, axis_, cos_theta, turns, n, out);
 }
 

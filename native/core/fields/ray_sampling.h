@@ -34,9 +34,9 @@ class HemisphereSampler {
   int count() const { return count_; }
   // Unit direction of sample i in [0, count); cos_theta = direction . n, in (0, 1].
   Vec3 direction(int i, double& cos_theta) const;
-  // Samples [first, first + n) at once, n <= kSampleBatch: the same bits as direction(),
-  // two at a time where the CPU has SSE2.
-  void directions(int first, int n, Vec3* out, double* cos_theta) const;
+  // Samples first, first + stride, ... (n of them, n <= kSampleBatch) at once: the same bits as
+  // direction(), two at a time where the CPU has SSE2.
+  void directions(int first, int n, Vec3* out, double* cos_theta, int stride = 1) const;
 
  private:
   // Sample i's cos(theta) about the normal and azimuth in turns.
@@ -63,9 +63,10 @@ class ConeSampler {
     // Unit direction of sample i in [0, count); weight = its cell's share of the disk (the
     // weights sum to 1; all 1/count when count is a square).
     Vec3 direction(int i, double& weight) const { return cone_.direction(state_, i, weight); }
-    // Samples [first, first + n) at once, n <= kSampleBatch: the same bits as direction().
-    void directions(int first, int n, Vec3* out, double* weight) const {
-      cone_.directions(state_, first, n, out, weight);
+    // Samples first, first + stride, ... (n of them, n <= kSampleBatch) at once: the same bits
+    // as direction().
+    void directions(int first, int n, Vec3* out, double* weight, int stride = 1) const {
+      cone_.directions(state_, first, n, out, weight, stride);
     }
 
    private:
@@ -80,7 +81,7 @@ class ConeSampler {
   Vec3 direction(std::uint64_t state, int i, double& weight) const;
   // Sample i's cos(theta) about the axis and azimuth in turns, and its weight.
   void polar(std::uint64_t state, int i, double& cos_theta, double& turns, double& weight) const;
-  void directions(std::uint64_t state, int first, int n, Vec3* out, double* weight) const;
+  void directions(std::uint64_t state, int first, int n, Vec3* out, double* weight, int stride) const;
 
   Vec3 axis_, t_, b_;
   double cos_max_;

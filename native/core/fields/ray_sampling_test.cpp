@@ -121,6 +121,32 @@ TEST(RaySampling, ConeBatchesGiveThePerSampleBits) {
   }
 }
 
+TEST(RaySampling, StridedBatchesGiveThePerSampleBits) {
+  // A class of samples (first, first + k, ...), as shared rays take them (ray_sharing.h).
+  const HemisphereSampler hemisphere(normalized(Vec3{0.3, -0.5, 0.8}), 37, 11, 1234);
+  const ConeSampler cone_of_vertices(normalized(Vec3{-1, 2, 0.5}), std::cos(0.3), 30, 8);
+  const ConeSampler::Vertex cone = cone_of_vertices.at(77);
+  for (int stride : {2, 4}) {
+    for (int first = 0; first < stride; ++first) {
+      Vec3 batch[kSampleBatch];
+      double value[kSampleBatch];
+      const int n = std::min(kSampleBatch, (30 - 1 - first) / stride + 1);
+      hemisphere.directions(first, n, batch, value, stride);
+      for (int k = 0; k < n; ++k) {
+        double c;
+        expect_same_bits(batch[k], hemisphere.direction(first + k * stride, c), "hemisphere", first + k * stride);
+        EXPECT_EQ(std::memcmp(&c, &value[k], sizeof c), 0);
+      }
+      cone.directions(first, n, batch, value, stride);
+      for (int k = 0; k < n; ++k) {
+        double w;
+        expect_same_bits(batch[k], cone.direction(first + k * stride, w), "cone", first + k * stride);
+        EXPECT_EQ(w, value[k]);
+      }
+    }
+  }
+}
+
 TEST(RaySampling, EpsilonIsFarBelowTheEdgesAndAboveFloatRounding) {
   const SurfaceMesh plane = shapes::plane(1.0, 10);
   const double eps = ray_epsilon(plane);

@@ -37,8 +37,12 @@ class Progress {
     double begin() const { return begin_; }
     double end() const { return end_; }
     std::string_view stage() const { return stage_; }
+    // The first `fraction` of this span, and the rest, for a stage done in two passes.
+    Span head(double fraction) const { return {progress_, begin_, at(fraction), stage_}; }
+    Span tail(double fraction) const { return {progress_, at(fraction), end_, stage_}; }
 
    private:
+    double at(double fraction) const { return begin_ + (end_ - begin_) * fraction; }
     Progress& progress_;
     double begin_, end_;
     std::string_view stage_;

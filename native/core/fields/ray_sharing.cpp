@@ -1,0 +1,94 @@
+#include "core/fields/ray_sharing.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include "core/util/errors.h"
+#include "core/util/random.h"
+
+namespace corrode {
+
+namespace {
+
+constexpr std::uint64_t kColourStream = 0xc0104e5ull;
+constexpr int kColours = 4;
+constexpr std::size_t kColourBlock = 16384;  // vertices of the visiting order coloured in sequence
+
+double mean_ring_edge(const SurfaceMesh& mesh, std::size_t v) {
+  const auto ring = mesh.vertex_neighbours(v);
+  if (ring.empty()) return 0;
+  double sum = 0;
+  for (std::uint32_t u : ring) sum += length(mesh.position(u) - mesh.position(v));
+  return sum / static_cast<double>(ring.size());
+}
+
+}  // namespace
+
+int sharing_factor(double ring_edge, double scale) {
+  if (!(scale > 0) || !(ring_edge > 0)) return 1;
+  if (ring_edge * 16 <= scale) return 4;
+  if (ring_edge * 8 <= scale) return 2;
+  return 1;
+}
+
+RaySharing plan_ray_sharing(const SurfaceMesh& mesh, std::span<const std::uint32_t> order, double scale) {
+  const std::size_t n = mesh.vertex_count();
+  if (order.size() != n) throw InvalidInput("ray sharing: the visiting order needs one entry per vertex");
+  RaySharing plan;
+  plan.factor.assign(n, 1);
+  plan.colour.assign(n, 0);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t v = r.begin(); v != r.end(); ++v)
+      plan.factor[v] = static_cast<std::uint8_t>(sharing_factor(mean_ring_edge(mesh, v), scale));
+  });
+  plan.any_shared = std::any_of(plan.factor.begin(), plan.factor.end(), [](std::uint8_t k) { return k > 1; });
+  if (!plan.any_shared) return plan;
+  // Blocks of the order coloured in parallel, each in sequence, a vertex looking only at the
+  // neighbours its block coloured before it: the same colours on any number of threads.
+  std::vector<std::uint32_t> rank(n);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t i = r.begin(); i != r.end(); ++i) rank[order[i]] = static_cast<std::uint32_t>(i);
+  });
+  std::vector<std::uint8_t>& colour = plan.colour;
+  const std::size_t blocks = (n + kColourBlock - 1) / kColourBlock;
+  tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
+    const std::size_t first = b * kColourBlock, stop = std::min(n, first + kColourBlock);
+    for (std::size_t i = first; i < stop; ++i) {
+      const std::uint32_t v = order[i];
+      std::array<int, kColours> held{};
+      for (std::uint32_t u : mesh.vertex_neighbours(v))
+        if (rank[u] >= first && rank[u] < i) ++held[colour[u]];
+      const int start = static_cast<int>(hash_combine(0, kColourStream, v) % kColours);
+      int best = start;
+      for (int j = 1; j < kColours; ++j) {
+        const int c = (start + j) % kColours;
+        if (held[c] < held[best]) best = c;
+      }
+      colour[v] = static_cast<std::uint8_t>(best);
+    }
+  });
+  return plan;
+}
+
+RaySharing RaySharing::capped(int max_factor) const {
+  RaySharing out = *this;
+  out.any_shared = false;
+  for (std::uint8_t& k : out.factor) {
+    k = static_cast<std::uint8_t>(std::min<int>(k, std::max(1, max_factor)));
+    out.any_shared |= k > 1;
+  }
+  return out;
+}
+
+double own_sample_share(const RaySharing& sharing) {
+  if (sharing.factor.empty()) return 1;
+  double sum = 0;
+  for (std::uint8_t k : sharing.factor) sum += 1.0 / k;
+  return sum / static_cast<double>(sharing.factor.size());
+}
+
+}  // namespace corrode
