@@ -4,12 +4,13 @@ list(FILTER CORRODE_CORE_SOURCES EXCLUDE REGEX "_test\\.cpp$")
 add_library(corrode_core STATIC ${CORRODE_CORE_SOURCES})
 target_include_directories(corrode_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(corrode_core PRIVATE CORRODE_EMBREE_MAJOR=${CORRODE_EMBREE_MAJOR})
-# ISA-L's igzip (and zlib, for the CRCs and the high levels) deflates the baked PNG maps
-# (core/bake/png_writer.cpp writes the files itself, deflate_piece.cpp compresses).
+# ISA-L's igzip (and zlib, for the CRCs and the high levels) deflates the baked PNG maps and the
+# ZIP chunks of the EXR maps (core/bake/png_writer.cpp writes its files itself, exr_writer.cpp
+# through OpenEXR's C library OpenEXRCore, deflate_piece.cpp compresses for both).
 find_package(ZLIB REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ISAL REQUIRED IMPORTED_TARGET libisal)
-target_link_libraries(corrode_core PUBLIC TBB::tbb PRIVATE embree OpenEXR::OpenEXR ZLIB::ZLIB PkgConfig::ISAL)
+target_link_libraries(corrode_core PUBLIC TBB::tbb PRIVATE embree OpenEXR::OpenEXRCore Imath::Imath ZLIB::ZLIB PkgConfig::ISAL)
 
 file(GLOB CORRODE_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/*.cpp)
 pybind11_add_module(corrode_python MODULE ${CORRODE_PYTHON_SOURCES})

@@ -29,9 +29,13 @@ else()
   set(CORRODE_EMBREE_MAJOR 3)
 endif()
 find_package(OpenMesh REQUIRED)
-find_package(OpenEXR REQUIRED)
+find_package(OpenEXR REQUIRED)  # OpenEXRCore writes the EXR maps (native/core/bake/exr_writer.cpp)
 find_package(TBB REQUIRED)
-find_package(ZLIB REQUIRED)  # the PNG writer of the PBR bake (native/core/bake/png_writer.cpp)
+# The PNG writer and the EXR writer's ZIP chunks deflate with ISA-L's igzip and zlib
+# (native/core/bake/deflate_piece.cpp).
+find_package(ZLIB REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ISAL REQUIRED IMPORTED_TARGET libisal)
 
 # Everything is instrumented for coverage and checked by AddressSanitizer and UBSan; a UB report
 # stops the run like a crash does.
@@ -50,7 +54,8 @@ add_library(corrode_fuzz_core STATIC ${CORRODE_CORE_SOURCES} ${CORRODE_FUZZ_CLI_
 target_compile_options(corrode_fuzz_core PRIVATE -fsanitize=fuzzer-no-link)
 target_include_directories(corrode_fuzz_core PUBLIC ${CORRODE_NATIVE})
 target_compile_definitions(corrode_fuzz_core PRIVATE CORRODE_EMBREE_MAJOR=${CORRODE_EMBREE_MAJOR})
-target_link_libraries(corrode_fuzz_core PUBLIC TBB::tbb embree OpenEXR::OpenEXR OpenMeshCore ZLIB::ZLIB)
+target_link_libraries(corrode_fuzz_core PUBLIC TBB::tbb embree OpenEXR::OpenEXRCore Imath::Imath OpenMeshCore ZLIB::ZLIB
+                      PkgConfig::ISAL)
 
 # One executable per fuzz_<name>.cpp; its seed corpus is corpus/<name>/.
 file(GLOB CORRODE_FUZZ_TARGETS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.cpp)
