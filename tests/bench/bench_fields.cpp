@@ -98,12 +98,6 @@ int repetitions(const Seconds& first) {
   return std::clamp(static_cast<int>(1.0 / std::max(first.wall, 1e-6)), 3, 15);
 }
 
-SurfaceMesh translated(const SurfaceMesh& mesh, const Vec3& offset) {
-  std::vector<Vec3> positions = mesh.positions();
-  for (Vec3& p : positions) p += offset;
-  return SurfaceMesh(std::move(positions), mesh.triangles());
-}
-
 // Tori of 2 * major * minor triangles (tube radius 0.35 of the ring radius), and a scene: the
 // 100k torus among four other generated objects that shadow it and bound its accessibility (a
 // sphere in its hole, a box beside it, an ellipsoid above, the ground plane under it).
@@ -117,9 +111,9 @@ Case make_case(const std::string& size) {
     return {"torus 1m shuffled", shapes::with_shuffled_vertices(shapes::torus(1.0, 0.35, 1000, 500)), {}};
   if (size == "scene")
     return {"scene 5 objects", shapes::torus(1.0, 0.35, 316, 158),
-            {shapes::icosphere(0.5, 5), translated(shapes::box(0.6, 3.0, 1.5, 30), {1.9, 0, 0}),
-             translated(shapes::ellipsoid(0.8, 0.5, 0.3, 64, 128), {-0.4, 0.3, 1.0}),
-             translated(shapes::plane(6.0, 100), {0, 0, -0.4})}};
+            {shapes::icosphere(0.5, 5), shapes::translated(shapes::box(0.6, 3.0, 1.5, 30), {1.9, 0, 0}),
+             shapes::translated(shapes::ellipsoid(0.8, 0.5, 0.3, 64, 128), {-0.4, 0.3, 1.0}),
+             shapes::translated(shapes::plane(6.0, 100), {0, 0, -0.4})}};
   std::fprintf(stderr, "unknown size '%s' (use 10k, 100k, 1m, 4m, scene, 1m-shuffled)\n", size.c_str());
   std::exit(2);
 }

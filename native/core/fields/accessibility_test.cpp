@@ -23,12 +23,6 @@ std::vector<float> accessibility(const SurfaceMesh& mesh, const std::vector<Surf
                                Progress::Span(progress, 0, 1, "accessibility"));
 }
 
-SurfaceMesh translated(const SurfaceMesh& mesh, const Vec3& offset) {
-  std::vector<Vec3> positions = mesh.positions();
-  for (Vec3& p : positions) p += offset;
-  return SurfaceMesh(std::move(positions), mesh.triangles());
-}
-
 TEST(Accessibility, OpenPlaneReachesTheCap) {
   const SurfaceMesh plane = shapes::plane(1.0, 16);
   const std::vector<float> a = accessibility(plane, {}, 0.3);
@@ -129,7 +123,7 @@ TEST(Accessibility, OccluderAboveAPlaneBoundsItToHalfTheGap) {
   const double h = 0.1;
   const SurfaceMesh plane = shapes::plane(1.0, 10);
   const std::vector<float> a =
-      accessibility(plane, {translated(shapes::plane(6.0, 6), {0, 0, h})}, 1.0);
+      accessibility(plane, {shapes::translated(shapes::plane(6.0, 6), {0, 0, h})}, 1.0);
   for (std::size_t v = 0; v < plane.vertex_count(); ++v) {
     EXPECT_GE(a[v], 0.5 * h * 0.999) << "vertex " << v;
     EXPECT_LE(a[v], 0.5 * h * 1.10) << "vertex " << v;

@@ -25,12 +25,6 @@ std::vector<float> current_field(const SurfaceMesh& mesh, const std::vector<Surf
                          Progress::Span(progress, 0, 1, "current 1"));
 }
 
-SurfaceMesh translated(const SurfaceMesh& mesh, const Vec3& offset) {
-  std::vector<Vec3> positions = mesh.positions();
-  for (Vec3& p : positions) p += offset;
-  return SurfaceMesh(std::move(positions), mesh.triangles());
-}
-
 // Mean of D . axis over the cone of half-angle theta_max, uniform in solid angle. Jittered
 // strata reproduce it to a fraction of (1 - cos theta_max), hence the tolerances below.
 double cone_mean_cos(double spread_degrees) { return (1 + std::cos(spread_degrees * kDegree)) / 2; }
@@ -81,7 +75,7 @@ TEST(Current, GrazingFlowDoesNotSelfShadowFarFromTheOrigin) {
 TEST(Current, OccluderShadowsExactlyThePartBehindIt) {
   // A 0.6 m square at height 0.5 m over a 2 m plane, water falling straight down.
   const SurfaceMesh plane = shapes::plane(2.0, 40);
-  const std::vector<SurfaceMesh> occluders = {translated(shapes::plane(0.6, 3), {0, 0, 0.5})};
+  const std::vector<SurfaceMesh> occluders = {shapes::translated(shapes::plane(0.6, 3), {0, 0, 0.5})};
   const std::vector<float> point = current_field(plane, occluders, {{0, 0, -1}, 1.0, 0.0});
   const std::vector<float> disk = current_field(plane, occluders, {{0, 0, -1}, 1.0, 5.0});
   int shadowed = 0, lit = 0;
@@ -170,7 +164,7 @@ TEST(Current, AnySampleCountIsUnbiased) {
 
 TEST(Current, DeterministicAcrossRunsAndThreadCounts) {
   const SurfaceMesh torus = shapes::torus(1.0, 0.35, 64, 24);
-  const std::vector<SurfaceMesh> occluders = {translated(shapes::icosphere(0.4, 2), {-1.5, 0, 0})};
+  const std::vector<SurfaceMesh> occluders = {shapes::translated(shapes::icosphere(0.4, 2), {-1.5, 0, 0})};
   const Current current{{1, 0.2, -0.3}, 1.0, 20.0};
   std::vector<float> one, two;
   {
@@ -188,7 +182,7 @@ TEST(Current, DeterministicAcrossRunsAndThreadCounts) {
 
 TEST(Current, DoesNotDependOnTheVisitingOrder) {
   const SurfaceMesh torus = shapes::torus(1.0, 0.35, 64, 24);
-  const std::vector<SurfaceMesh> occluders = {translated(shapes::icosphere(0.4, 2), {-1.5, 0, 0})};
+  const std::vector<SurfaceMesh> occluders = {shapes::translated(shapes::icosphere(0.4, 2), {-1.5, 0, 0})};
   const Current current{{1, 0.2, -0.3}, 1.0, 20.0};
   const RayScene scene(torus, occluders);
   Progress progress;

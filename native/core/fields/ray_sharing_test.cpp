@@ -15,12 +15,6 @@
 namespace corrode {
 namespace {
 
-SurfaceMesh translated(const SurfaceMesh& mesh, const Vec3& offset) {
-  std::vector<Vec3> positions = mesh.positions();
-  for (Vec3& p : positions) p += offset;
-  return SurfaceMesh(std::move(positions), mesh.triangles());
-}
-
 RaySharing plan_for(const SurfaceMesh& mesh, double scale) {
   return plan_ray_sharing(mesh, spatial_order(mesh), scale);
 }
@@ -133,7 +127,7 @@ TEST(RaySharing, SharedAccessibilityStillReadsTheSlotAndDiffersFromTracingAllByL
 TEST(RaySharing, SharedCurrentKeepsTheShadowAndItsMean) {
   // A dense ground plane under a box that shades part of it from a current coming down at it.
   const SurfaceMesh ground = shapes::plane(2.0, 160);
-  const SurfaceMesh box = translated(shapes::box(0.4, 0.4, 0.4, 4), {0, 0, 0.4});
+  const SurfaceMesh box = shapes::translated(shapes::box(0.4, 0.4, 0.4, 4), {0, 0, 0.4});
   const RayScene scene(ground, {box});
   const RaySharing plan = plan_for(ground, 0.1 * ground.bounding_diagonal());
   ASSERT_TRUE(plan.active());

@@ -226,6 +226,12 @@ SurfaceMesh slotted_block(double width, double depth, double length, double cell
   return SurfaceMesh(std::move(positions), std::move(triangles));
 }
 
+SurfaceMesh translated(const SurfaceMesh& mesh, const Vec3& offset) {
+  std::vector<Vec3> positions = mesh.positions();
+  for (Vec3& p : positions) p += offset;
+  return SurfaceMesh(std::move(positions), mesh.triangles());
+}
+
 SurfaceMesh with_shuffled_vertices(const SurfaceMesh& mesh) {
   const std::size_t n = mesh.vertex_count();
   std::vector<std::uint32_t> slot(n);

@@ -26,5 +26,7 @@ SurfaceMesh slotted_block(double width, double depth, double length, double cell
 // The same mesh with its vertices renumbered in a fixed pseudo-random order (Fisher-Yates on
 // mix64), as remeshed, decimated or imported meshes often arrive; triangles keep their order.
 SurfaceMesh with_shuffled_vertices(const SurfaceMesh& mesh);
+// The same mesh moved by `offset` (an occluder placed beside an object).
+SurfaceMesh translated(const SurfaceMesh& mesh, const Vec3& offset);
 
 }  // namespace corrode::shapes

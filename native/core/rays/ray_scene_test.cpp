@@ -19,12 +19,6 @@ namespace {
 
 constexpr float kInf = std::numeric_limits<float>::infinity();
 
-SurfaceMesh translated(const SurfaceMesh& mesh, const Vec3& offset) {
-  std::vector<Vec3> positions = mesh.positions();
-  for (Vec3& p : positions) p += offset;
-  return SurfaceMesh(std::move(positions), mesh.triangles());
-}
-
 Vec3 random_unit(Random& random) {
   const double z = 2 * random.uniform() - 1, phi = 2 * std::numbers::pi * random.uniform();
   const double s = std::sqrt(1 - z * z);
@@ -64,8 +58,8 @@ TEST(RayScene, SegmentBoundsAreRespected) {
 
 TEST(RayScene, OccludersAreNumberedAfterTheObject) {
   const SurfaceMesh object = shapes::plane(2.0, 2);
-  const std::vector<SurfaceMesh> occluders = {translated(shapes::plane(2.0, 2), {0, 0, 2}),
-                                              translated(shapes::plane(2.0, 2), {0, 0, -3})};
+  const std::vector<SurfaceMesh> occluders = {shapes::translated(shapes::plane(2.0, 2), {0, 0, 2}),
+                                              shapes::translated(shapes::plane(2.0, 2), {0, 0, -3})};
   const RayScene scene(object, occluders);
   const RayHit above = scene.intersect({0.3, 0.3, 1}, {0, 0, 1}, 0, kInf);
   ASSERT_TRUE(above.hit());
@@ -212,14 +206,14 @@ TEST(RayScene, ClosestDistanceBeyondMaxIsInfinity) {
 
 TEST(RayScene, ClosestDistanceFarFromTheOrigin) {
   // Embree culls in float: at 2 km from the origin the query point itself rounds by ~1e-4 m.
-  const RayScene scene(translated(shapes::plane(2.0, 4), {1000, -2000, 50}), {});
+  const RayScene scene(shapes::translated(shapes::plane(2.0, 4), {1000, -2000, 50}), {});
   EXPECT_NEAR(scene.closest_distance({1000.1, -2000.2, 50.25}, 1.0f), 0.25f, 1e-3f);
   EXPECT_NEAR(scene.closest_distance({1000.1, -2000.2, 50.01}, 0.02f), 0.01f, 1e-3f);
 }
 
 TEST(RayScene, ClosestDistanceMatchesBruteForceAndNamesTheGeometry) {
   const SurfaceMesh torus = shapes::torus(1.0, 0.3, 24, 10);
-  const SurfaceMesh ball = translated(shapes::icosphere(0.4, 1), {0, 0, 1.2});
+  const SurfaceMesh ball = shapes::translated(shapes::icosphere(0.4, 1), {0, 0, 1.2});
   const RayScene scene(torus, {ball});
   Random random(3, 4);
   for (int i = 0; i < 300; ++i) {

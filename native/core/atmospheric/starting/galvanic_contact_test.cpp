@@ -14,16 +14,10 @@
 namespace corrode {
 namespace {
 
-SurfaceMesh translated(const SurfaceMesh& mesh, const Vec3& offset) {
-  std::vector<Vec3> positions = mesh.positions();
-  for (Vec3& p : positions) p += offset;
-  return SurfaceMesh(std::move(positions), mesh.triangles());
-}
-
 // A 2 x 2 x 4 cm "bolt" standing on z = height, off the plate's grid lines; its area is
 // 2 (2 x 2) + 4 (2 x 4) = 40 cm^2.
 SurfaceMesh bolt(double height = 0) {
-  return translated(shapes::box(0.02, 0.02, 0.04, 2), {0.1, 0.13, 0.02 + height});
+  return shapes::translated(shapes::box(0.02, 0.02, 0.04, 2), {0.1, 0.13, 0.02 + height});
 }
 constexpr double kBoltArea = 0.004;
 
@@ -113,8 +107,8 @@ TEST(GalvanicContact, OnlyTouchingNoblerPartnersCount) {
   GalvanicSettings settings;
   settings.nobility = 3;
   settings.max_factor = 1e6;
-  const GalvanicPartner far_copper{translated(shapes::plane(5.0, 2), {0, 0, 3}), 8};
-  const GalvanicPartner zinc_cap{translated(shapes::plane(0.02, 2), {0.1, 0.13, 0.04}), 1};
+  const GalvanicPartner far_copper{shapes::translated(shapes::plane(5.0, 2), {0, 0, 3}), 8};
+  const GalvanicPartner zinc_cap{shapes::translated(shapes::plane(0.02, 2), {0.1, 0.13, 0.04}), 1};
   const GalvanicContact c = contact(bolt(), {far_copper, plate(8), zinc_cap}, settings);
   EXPECT_EQ(c.touching, (std::vector<int>{1, 2}));
   EXPECT_FALSE(c.is_protected);
