@@ -280,7 +280,7 @@ Replay replay_accessibility_shared(const SurfaceMesh& mesh, const RayScene& scen
     for (std::uint32_t v : short_rings)
       if (c < plan.factor[v] && c != plan.own_sample(v, 0)) these.push_back(v);
     trace(these, [&](std::size_t v, int i) { return c + i * plan.factor[v]; },
-          [&](std::size_t v) { return c < rays ? (rays - 1 - c) / plan.factor[v] + 1 : 0; }, false);
+          [&](std::size_t v) { return RaySharing::class_size(c, plan.factor[v], rays); }, false);
   }
   for (std::uint32_t v : all) out.field[v] = static_cast<float>(best[v]);
   return out;

@@ -196,8 +196,8 @@ std::vector<float> compute_accessibility(const SurfaceMesh& mesh, const RayScene
       },
       chunks);
   // Second pass: the ring's hits bound each sphere too; a vertex whose ring traced fewer samples
-  // than it would have traces its other classes itself.
-  std::vector<float> shared(n, 0.0f);
+  // than it would have traces its other classes itself. Each vertex reads and writes only its
+  // own result (its neighbours' come in through their hits), so it is updated in place.
   parallel_ranges_reporting(
       n, progress.tail(0.6),
       [&](std::size_t begin, std::size_t end) {
@@ -221,15 +221,15 @@ std::vector<float> compute_accessibility(const SurfaceMesh& mesh, const RayScene
             const int k = plan.factor[v];
             for (int c = 0; c < k; ++c) {
               if (c == plan.own_sample(v, 0)) continue;
-              const int count = c < rays ? (rays - 1 - c) / k + 1 : 0;
-              best = trace_samples(scene, sampler, o, tnear, best, c, k, count, block, no_hit_kept);
+              best = trace_samples(scene, sampler, o, tnear, best, c, k, RaySharing::class_size(c, k, rays), block,
+                                   no_hit_kept);
             }
           }
-          shared[v] = static_cast<float>(best);
+          result[v] = static_cast<float>(best);
         }
       },
       chunks);
-  return shared;
+  return result;
 }
 
 }  // namespace corrode

@@ -252,7 +252,7 @@ std::vector<float> compute_current(const SurfaceMesh& mesh, const RayScene& scen
             const int k = plan.factor[v], mine = plan.own_sample(v, 0);
             for (int c0 = 0; c0 < k; ++c0) {
               if (c0 == mine) continue;
-              const int in_class = c0 < count ? (count - 1 - c0) / k + 1 : 0;
+              const int in_class = RaySharing::class_size(c0, k, count);
               for (int first = 0; first < in_class; first += kSampleBatch) {
                 const int batch = std::min(kSampleBatch, in_class - first);
                 const int s0 = c0 + first * k;

@@ -43,12 +43,10 @@ struct RaySharing {
   bool traces(std::size_t v, int s) const {
     return s % factor[v] == colour[v] % factor[v];
   }
+  // How many of the samples [0, count) class c of k holds: c, c + k, ...
+  static int class_size(int c, int k, int count) { return c < count ? (count - 1 - c) / k + 1 : 0; }
   // How many of [0, count) samples v traces itself.
-  int own_count(std::size_t v, int count) const {
-    const int k = factor[v];
-    const int c = colour[v] % k;
-    return c < count ? (count - 1 - c) / k + 1 : 0;
-  }
+  int own_count(std::size_t v, int count) const { return class_size(colour[v] % factor[v], factor[v], count); }
   // The i-th of them.
   int own_sample(std::size_t v, int i) const { return colour[v] % factor[v] + i * factor[v]; }
 
