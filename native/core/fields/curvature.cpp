@@ -27,13 +27,43 @@ struct OneRing {
   double mean = 0;        // H * A_mixed, m
 };
 
+// The angle sum about a vertex as the argument of the product of one complex number per corner,
+// cos + i sin scaled by the edges (dot + i |cross|, in the upper half-plane), with the full turns
+// counted: one atan2 per vertex instead of one per corner, and no rounding beyond that of the
+// products. The corners' angles each lie in (0, pi), so the argument passes 2 pi exactly when it
+// leaves the lower half-plane for the upper.
+class AngleSum {
+ public:
+  void add(double cos_scaled, double sin_scaled) {
+    const double re = re_ * cos_scaled - im_ * sin_scaled;
+    const double im = re_ * sin_scaled + im_ * cos_scaled;
+    if (im_ < 0 && im >= 0) ++turns_;
+    re_ = re;
+    im_ = im;
+    // A ring of many small corners would underflow (or, of large ones, overflow): rescale then.
+    const double size = std::max(std::abs(re_), std::abs(im_));
+    if (!(size > 0x1p-500 && size < 0x1p500)) {
+      re_ /= size;
+      im_ /= size;
+    }
+  }
+  double radians() const {
+    const double angle = std::atan2(im_, re_);  // in [-pi, pi]
+    return (angle < 0 ? angle + 2 * kPi : angle) + 2 * kPi * turns_;
+  }
+
+ private:
+  double re_ = 1, im_ = 0;
+  int turns_ = 0;
+};
+
 // Meyer et al. 2003 at vertex v: mixed area (sect. 3.3, Fig. 4: Voronoi area, eq. 7, for
 // non-obtuse triangles, else half or a quarter of the triangle), angle defect (sect. 4, eq. 9)
 // and the mean-curvature normal K(x) = 2H n = (1/(2A)) sum (cot a + cot b)(x_i - x_j) (eq. 8).
 OneRing one_ring(const SurfaceMesh& mesh, std::size_t v) {
   OneRing out;
   const Vec3& p = mesh.position(v);
-  double angle_sum = 0;
+  AngleSum angle_sum;
   Vec3 laplacian;  // sum over edges of (cot a + cot b)(x_i - x_j), m
   for (const std::uint32_t t : mesh.vertex_triangles(v)) {
     if (mesh.is_degenerate(t)) continue;
@@ -44,9 +74,10 @@ OneRing one_ring(const SurfaceMesh& mesh, std::size_t v) {
     const Vec3 pq = q - p, pr = r - p, qr = r - q;
     const double twice_area = length(cross(pq, pr));
     if (!(twice_area > 0)) continue;
-    // Angles from atan2 (accurate near 0 and pi); cotangents as cos/sin = dot/|cross|.
+    // The angle as the argument of dot + i |cross| (accurate near 0 and pi); cotangents as
+    // cos/sin = dot/|cross|.
     const double dot_p = dot(pq, pr), dot_q = -dot(pq, qr), dot_r = dot(pr, qr);
-    angle_sum += std::atan2(twice_area, dot_p);
+    angle_sum.add(dot_p, twice_area);
     const double cot_q = dot_q / twice_area, cot_r = dot_r / twice_area;
     laplacian += cot_r * (p - q) + cot_q * (p - r);
     if (dot_p < 0) {
@@ -59,7 +90,7 @@ OneRing one_ring(const SurfaceMesh& mesh, std::size_t v) {
   }
   if (!(out.area > 0) || !std::isfinite(out.area)) return {};
   const bool boundary = mesh.is_boundary_vertex(v);
-  out.gaussian = (boundary ? kPi : 2 * kPi) - angle_sum;
+  out.gaussian = (boundary ? kPi : 2 * kPi) - angle_sum.radians();
   // H A = |K(x)| A / 2 = |laplacian| / 4, signed by the vertex normal so convex is positive. On
   // the boundary the operator also picks up the boundary's in-plane turning, so only the normal
   // component is kept there.
@@ -290,11 +321,7 @@ Curvature compute_curvature(const SurfaceMesh& mesh, double radius, Progress::Sp
     return Progress::Span(progress.progress(), b + (e - b) * from, b + (e - b) * to, progress.stage());
   };
 
-  Curvature out;
-  out.gaussian.resize(n);
-  out.mean.resize(n);
-  out.max_principal.resize(n);
-  out.mixed_area.resize(n);
+  Curvature out(n);
   // Both estimates end alike: non-finite pairs read as flat, then kappa_1 from the pair.
   const auto finish = [&](std::size_t v, double gaussian, double mean) {
     if (!std::isfinite(gaussian) || !std::isfinite(mean)) gaussian = mean = 0;

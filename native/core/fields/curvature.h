@@ -2,18 +2,35 @@
 // scale-aware estimate that does not depend on how finely the surface is tessellated.
 #pragma once
 
-#include <vector>
+#include <cstddef>
+#include <span>
 
 #include "core/mesh/surface_mesh.h"
+#include "core/util/large_buffer.h"
 #include "core/util/progress.h"
 
 namespace corrode {
 
+// Per vertex, in one block (four arrays of a 1M-triangle mesh are 4 MB each, too small apart to
+// be worth huge pages, but together they are: on a virtual machine their 4 KiB page faults took
+// longer than the arithmetic). The block is filled in parallel, never zero-filled first.
 struct Curvature {
-  std::vector<double> gaussian;   // K, 1/m^2
-  std::vector<double> mean;       // H, 1/m, > 0 where convex (outward normals)
-  std::vector<double> max_principal;  // kappa_1 = H + sqrt(max(H^2 - K, 0)), 1/m
-  std::vector<double> mixed_area;     // A_mixed per vertex, m^2
+  explicit Curvature(std::size_t vertices)
+      : storage(4 * vertices),
+        gaussian(storage.data(), vertices),
+        mean(storage.data() + vertices, vertices),
+        max_principal(storage.data() + 2 * vertices, vertices),
+        mixed_area(storage.data() + 3 * vertices, vertices) {}
+  // The views point into storage: moving keeps them valid, a copy would not.
+  Curvature(Curvature&&) = default;
+  Curvature(const Curvature&) = delete;
+  Curvature& operator=(const Curvature&) = delete;
+
+  LargeVector<double> storage;
+  std::span<double> gaussian;       // K, 1/m^2
+  std::span<double> mean;           // H, 1/m, > 0 where convex (outward normals)
+  std::span<double> max_principal;  // kappa_1 = H + sqrt(max(H^2 - K, 0)), 1/m
+  std::span<double> mixed_area;     // A_mixed per vertex, m^2
 };
 
 // radius == 0: the one-ring operators of Meyer et al. (mixed Voronoi area with the obtuse rule,

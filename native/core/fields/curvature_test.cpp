@@ -287,15 +287,12 @@ TEST(Curvature, ConcaveSlotIsNegativeConvexLipIsPositive) {
 
 TEST(Curvature, ResultsDoNotDependOnThreadCount) {
   const SurfaceMesh mesh = shapes::torus(2.0, 0.5, 64, 24);
-  Curvature serial;
-  {
+  const Curvature serial = [&] {
     tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
-    serial = curvature_of(mesh, 0.3);
-  }
+    return curvature_of(mesh, 0.3);
+  }();
   const Curvature parallel = curvature_of(mesh, 0.3);
-  EXPECT_EQ(serial.gaussian, parallel.gaussian);
-  EXPECT_EQ(serial.mean, parallel.mean);
-  EXPECT_EQ(serial.max_principal, parallel.max_principal);
+  EXPECT_EQ(serial.storage, parallel.storage);  // all four arrays
 }
 
 TEST(Curvature, RejectsBadRadiusAndHonoursCancel) {

@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "core/mesh/mesh_validation.h"
+#include "core/util/large_buffer.h"
 
 namespace corrode {
 
@@ -29,6 +30,7 @@ CheckedPositions widen(std::span<const C> xyz, bool check) {
   CheckedPositions out;
   const std::size_t n = xyz.size() / 3;
   out.positions.reserve(n);
+  large_buffer::advise_huge_pages(out.positions.data(), n * sizeof(Vec3));
   if (n > 0) out.lo = out.hi = {double(xyz[0]), double(xyz[1]), double(xyz[2])};
   for (std::size_t v = 0; v < n; ++v) {
     const Vec3 p{double(xyz[3 * v]), double(xyz[3 * v + 1]), double(xyz[3 * v + 2])};
@@ -56,6 +58,7 @@ CheckedTriangles narrow(std::span<const I> indices, std::size_t vertices) {
   CheckedTriangles out;
   const std::size_t m = indices.size() / 3;
   out.triangles.reserve(m);
+  large_buffer::advise_huge_pages(out.triangles.data(), m * sizeof(Triangle));
   for (std::size_t t = 0; t < m; ++t) {
     Triangle tri;
     for (std::size_t k = 0; k < 3; ++k) {

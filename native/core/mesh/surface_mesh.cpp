@@ -9,6 +9,7 @@
 #include <cstring>
 #include <utility>
 
+#include "core/math/angle_from_cosine.h"
 #include "core/mesh/mesh_validation.h"
 
 namespace corrode {
@@ -193,9 +194,10 @@ void SurfaceMesh::build_vertex_normals_and_neighbours() {
         const Triangle& tri = triangles_[t];
         const int corner = tri[0] == v ? 0 : (tri[1] == v ? 1 : 2);
         const Vec3& p = positions_[v];
-        const Vec3 a = normalized(positions_[tri[(corner + 1) % 3]] - p);
-        const Vec3 b = normalized(positions_[tri[(corner + 2) % 3]] - p);
-        const double angle = std::acos(std::clamp(dot(a, b), -1.0, 1.0));
+        const Vec3 a = positions_[tri[(corner + 1) % 3]] - p;
+        const Vec3 b = positions_[tri[(corner + 2) % 3]] - p;
+        const double angle = angle_from_cosine(
+            dot(a, b) / (std::sqrt(length_squared(a)) * std::sqrt(length_squared(b))));
         sum += face_normals_[t] * angle;
         for (std::uint32_t w : tri)
           if (w != v) row[size++] = w;

@@ -1,5 +1,9 @@
 #include "core/seawater/tendency.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -32,15 +36,19 @@ double abs_quantile(const std::vector<float>& values, double q) {
   return magnitudes[k];
 }
 
-// Signed field -> [0, 1] with 0 at 0.5, scaled by the 95th percentile of |x| and clamped, so a
-// few extreme vertices (a sharp corner, a sliver) cannot flatten the rest of the distribution.
-std::vector<float> signed_robust(const std::vector<float>& values) {
-  const double scale = abs_quantile(values, 0.95);
-  std::vector<float> out(values.size(), 0.5f);
-  if (!(scale > 0)) return out;
-  for (std::size_t v = 0; v < values.size(); ++v)
-    out[v] = static_cast<float>(0.5 + 0.5 * std::clamp(values[v] / scale, -1.0, 1.0));
-  return out;
+// Vertices per parallel task: every vertex is computed alone, so the split changes no bit.
+constexpr std::size_t kGrain = 16384;
+
+template <class Body>
+void for_vertices(std::size_t n, Body&& body) {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, kGrain),
+                    [&](const tbb::blocked_range<std::size_t>& r) { body(r.begin(), r.end()); });
+}
+
+// Signed field -> [0, 1] with 0 at 0.5, scaled by `scale` (the 95th percentile of |x|) and
+// clamped, so a few extreme vertices (a sharp corner, a sliver) cannot flatten the rest.
+float signed_robust(float value, double scale) {
+  return scale > 0 ? static_cast<float>(0.5 + 0.5 * std::clamp(value / scale, -1.0, 1.0)) : 0.5f;
 }
 
 }  // namespace
@@ -60,29 +68,32 @@ NormalisedFactors normalise_factors(const EnvironmentFields& fields, std::size_t
 
   NormalisedFactors out;
   auto& f = out.factor;
-  // M, G: signed curvatures, convex (and synclastic) above 0.5, concave (and saddle) below.
-  f[0] = signed_robust(fields.curvature_max);
-  f[1] = signed_robust(fields.curvature_gaussian);
-  // A: tangent-sphere radius over the largest radius on the mesh (the cap on open surfaces).
-  {
-    const float top = n ? *std::max_element(fields.accessibility.begin(), fields.accessibility.end()) : 0.f;
-    f[2].resize(n);
-    for (std::size_t v = 0; v < n; ++v) f[2][v] = top > 0 ? fields.accessibility[v] / top : 0.f;
-  }
-  // O: the dot of the normal with gravity (-up), to [0, 1]: undersides (1) corrode more than
-  // topsides (0) (seed 000 sect. 4.1, after Chandler 1985).
-  f[3].resize(n);
-  for (std::size_t v = 0; v < n; ++v) f[3][v] = 0.5f * (1.0f - fields.orientation[v]);
-  // F: the current in force over the strongest |F| of all currents, to [0, 1] with still water
-  // below 0.5; one scale for every current keeps their relative velocities (seed 000 Fig. 13).
-  f[4].assign(n, 0.5f);
-  if (!fields.current.empty()) {
-    float strongest = 0;
-    for (const auto& row : fields.current)
-      for (float x : row) strongest = std::max(strongest, std::fabs(x));
-    if (strongest > 0)
-      for (std::size_t v = 0; v < n; ++v) f[4][v] = 0.5f + 0.5f * fields.current[current_row][v] / strongest;
-  }
+  // The two selections are the serial part: they run side by side.
+  double scale_max = 0, scale_gaussian = 0;
+  tbb::parallel_invoke([&] { scale_max = abs_quantile(fields.curvature_max, 0.95); },
+                       [&] { scale_gaussian = abs_quantile(fields.curvature_gaussian, 0.95); });
+  const float top_accessibility =
+      n ? *std::max_element(fields.accessibility.begin(), fields.accessibility.end()) : 0.f;
+  float strongest = 0;
+  for (const auto& row : fields.current)
+    for (float x : row) strongest = std::max(strongest, std::fabs(x));
+  for (std::size_t k = 0; k < 5; ++k) f[k].resize(n);
+  for_vertices(n, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t v = begin; v < end; ++v) {
+      // M, G: signed curvatures, convex (and synclastic) above 0.5, concave (and saddle) below.
+      f[0][v] = signed_robust(fields.curvature_max[v], scale_max);
+      f[1][v] = signed_robust(fields.curvature_gaussian[v], scale_gaussian);
+      // A: tangent-sphere radius over the largest radius on the mesh (the cap on open surfaces).
+      f[2][v] = top_accessibility > 0 ? fields.accessibility[v] / top_accessibility : 0.f;
+      // O: the dot of the normal with gravity (-up), to [0, 1]: undersides (1) corrode more than
+      // topsides (0) (seed 000 sect. 4.1, after Chandler 1985).
+      f[3][v] = 0.5f * (1.0f - fields.orientation[v]);
+      // F: the current in force over the strongest |F| of all currents, to [0, 1] with still
+      // water below 0.5; one scale for every current keeps their relative velocities (seed 000
+      // Fig. 13). No currents, or none moving: a neutral 0.5.
+      f[4][v] = strongest > 0 ? 0.5f + 0.5f * fields.current[current_row][v] / strongest : 0.5f;
+    }
+  });
   // S: the salt noise is already in [0, 1].
   f[5] = fields.salt;
   return out;
@@ -94,16 +105,23 @@ std::array<std::vector<float>, kRustTypeCount> compute_tendencies(const Normalis
   for (const auto& row : weights)
     for (double w : row)
       if (!std::isfinite(w)) throw InvalidInput("tendency weights must be finite");
+  for (const auto& x : factors.factor)
+    if (x.size() != n) throw InvalidInput("tendency factors differ in length");
   std::array<std::vector<float>, kRustTypeCount> out;
-  for (std::size_t type = 0; type < kRustTypeCount; ++type) {
-    out[type].assign(n, 0.f);
-    for (std::size_t factor = 0; factor < kFactorCount; ++factor) {
-      const float w = static_cast<float>(weights[type][factor]);
-      if (w == 0.f) continue;
-      const auto& x = factors.factor[factor];
-      for (std::size_t v = 0; v < n; ++v) out[type][v] += w * x[v];
+  for (auto& t : out) t.resize(n);
+  for_vertices(n, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t type = 0; type < kRustTypeCount; ++type) {
+      float* t = out[type].data();
+      std::fill(t + begin, t + end, 0.f);
+      // Summed factor by factor in Table 2's column order, as one pass over all vertices would.
+      for (std::size_t factor = 0; factor < kFactorCount; ++factor) {
+        const float w = static_cast<float>(weights[type][factor]);
+        if (w == 0.f) continue;
+        const float* x = factors.factor[factor].data();
+        for (std::size_t v = begin; v < end; ++v) t[v] += w * x[v];
+      }
     }
-  }
+  });
   return out;
 }
 

@@ -1,6 +1,11 @@
 #include "core/seawater/tendency.h"
 
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include <cmath>
+
+#include "core/util/errors.h"
 
 namespace corrode {
 namespace {
@@ -59,6 +64,34 @@ TEST(Tendency, NoCurrentsGiveANeutralCurrentFactor) {
   f.current.clear();
   const auto n = normalise_factors(f, 0);
   for (float x : n.factor[4]) EXPECT_FLOAT_EQ(x, 0.5f);
+}
+
+TEST(Tendency, FactorsOfDifferentLengthsAreRefused) {
+  NormalisedFactors factors = normalise_factors(three_vertices(), 0);
+  factors.factor[4].pop_back();
+  EXPECT_THROW(compute_tendencies(factors, table2_weights()), InvalidInput);
+}
+
+TEST(Tendency, SameOnOneThreadAsOnMany) {
+  // Enough vertices for several parallel blocks, each field varied along them.
+  const std::size_t n = 100000;
+  EnvironmentFields f;
+  for (auto* field : {&f.curvature_max, &f.curvature_gaussian, &f.accessibility, &f.orientation, &f.salt})
+    field->resize(n);
+  f.current.assign(1, std::vector<float>(n));
+  for (std::size_t v = 0; v < n; ++v) {
+    const float x = static_cast<float>(v) / n;
+    f.curvature_max[v] = std::sin(40 * x) * 3;
+    f.curvature_gaussian[v] = std::cos(70 * x);
+    f.accessibility[v] = 0.1f * x;
+    f.orientation[v] = 2 * x - 1;
+    f.salt[v] = x;
+    f.current[0][v] = std::sin(9 * x);
+  }
+  const auto many = compute_tendencies(normalise_factors(f, 0), table2_weights());
+  tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+  const auto serial = compute_tendencies(normalise_factors(f, 0), table2_weights());
+  EXPECT_EQ(many, serial);
 }
 
 }  // namespace

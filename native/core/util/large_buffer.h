@@ -83,6 +83,23 @@ inline void* map(std::size_t bytes) {
 #endif
 }
 
+// Advises huge pages for the whole 2 MiB pages within [p, p + bytes) of a block not yet
+// touched: a std::vector the heap has just reserved. glibc maps blocks above its mmap threshold
+// (at most 32 MiB) afresh on each allocation, so a 4M-triangle mesh's positions would otherwise
+// fault in 12000 small pages each time it is read in, while a 1M one reuses warm heap memory.
+inline void advise_huge_pages(const void* p, std::size_t bytes) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  if (bytes < kThreshold) return;
+  const auto first = reinterpret_cast<std::uintptr_t>(p);
+  const std::uintptr_t begin = (first + kHugePage - 1) / kHugePage * kHugePage;
+  const std::uintptr_t end = (first + bytes) / kHugePage * kHugePage;
+  if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+#else
+  (void)p;
+  (void)bytes;
+#endif
+}
+
 inline void unmap(void* p, std::size_t bytes) {
   const std::size_t size = rounded(bytes);
   {
