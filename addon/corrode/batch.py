@@ -17,6 +17,7 @@ a .blend, headless.
         [--bake-formats exr,png] [--bake-preset {gltf,unreal,unity}] [--bake-material {render,export}] \\
         [--current DX DY DZ INTENSITY SPREAD]... [--up {+Z,-Z,+Y,-Y,+X,-X}] \\
         [--salt-scale M] [--curvature-radius M] [--max-accessibility M] [--no-occluders] \\
+        [--share-rays | --no-share-rays] \\
         [--preview FIELD] [--save OUT.blend]
 
 --objects       objects to process (mesh objects of the file's view layer)
@@ -96,6 +97,9 @@ a .blend, headless.
 --salt-scale, --curvature-radius, --max-accessibility
                 lengths in metres (see the Fields panel); 0 lets Corrode choose
 --no-occluders  other objects do not shadow currents or bound accessibility
+--share-rays, --no-share-rays
+                on dense meshes neighbouring vertices share their rays (the default), or every
+                vertex traces all of its own (slower, each vertex's own estimate)
 --preview FIELD show the Corrode Preview material with FIELD: curvature_max, curvature_gaussian,
                 curvature_mean, accessibility, orientation, salt, current_N, or a rust type
                 (magnetite, hematite, blister, deposit, pit, crack), or a full attribute name
@@ -214,6 +218,7 @@ def build_parser():
     parser.add_argument("--curvature-radius", type=float)
     parser.add_argument("--max-accessibility", type=float)
     parser.add_argument("--no-occluders", action="store_true")
+    parser.add_argument("--share-rays", action=argparse.BooleanOptionalAction, default=None)
     parser.add_argument("--preview", metavar="FIELD")
     parser.add_argument("--save", metavar="OUT.blend")
     return parser
@@ -392,6 +397,8 @@ def _apply_settings(obj, args):
         settings.max_accessibility = args.max_accessibility
     if args.no_occluders:
         settings.use_occluders = False
+    if args.share_rays is not None:
+        settings.share_rays = args.share_rays
     if args.iterations is not None:
         settings.iterations = args.iterations
     if args.frequency is not None:

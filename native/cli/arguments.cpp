@@ -110,6 +110,8 @@ FieldsCommand parse_fields(Tokens& tokens) {
       c.settings.max_accessibility = non_negative(a, to_double(a, tokens.value(a, 1, 0)));
     } else if (a == "--accessibility-rays") {
       c.settings.accessibility_rays = to_count(a, tokens.value(a, 1, 0), 1, 4096);
+    } else if (a == "--no-share-rays") {
+      c.settings.share_rays = false;
     } else if (a == "--threads") {
       c.threads = to_count(a, tokens.value(a, 1, 0), 1, 4096);
     } else if (a.starts_with("-") && a.size() > 1) {
@@ -341,6 +343,8 @@ curvature_gaussian, curvature_mean, accessibility, orientation, current_1..k, sa
   --curvature-radius M       read curvature over balls of M metres (default 0 = per one-ring)
   --max-accessibility M      cap of the tangent-sphere radius, metres (default 0 = 5% of bbox diagonal)
   --accessibility-rays N     hemisphere rays per vertex (default 32)
+  --no-share-rays            every vertex traces all of its rays (default: on dense meshes
+                             neighbouring vertices share theirs, two to four times faster)
   --threads N                use at most N threads (default: all cores)
 
 atmospheric: runs the atmospheric model of seed 001 (corrosivity law, starting points, galvanic

@@ -23,7 +23,7 @@ TEST(CliArguments, ParsesEveryFieldsOption) {
   const Command c = parse({"fields", "in.obj", "--output", "out.ply", "--json", "r.json", "--up", "0", "1",
                            "0", "--current", "1", "0", "0", "2.5", "20", "--current", "0", "0", "-1", "1",
                            "5", "--seed", "42", "--salt-scale", "0.3", "--curvature-radius", "0.01",
-                           "--max-accessibility", "0.2", "--threads", "2"});
+                           "--max-accessibility", "0.2", "--no-share-rays", "--threads", "2"});
   ASSERT_EQ(c.kind, Command::Kind::fields);
   const FieldsCommand& f = c.fields;
   EXPECT_EQ(f.input, "in.obj");
@@ -38,6 +38,7 @@ TEST(CliArguments, ParsesEveryFieldsOption) {
   EXPECT_EQ(f.settings.salt_scale, 0.3);
   EXPECT_EQ(f.settings.curvature_radius, 0.01);
   EXPECT_EQ(f.settings.max_accessibility, 0.2);
+  EXPECT_FALSE(f.settings.share_rays);
   EXPECT_EQ(f.threads, 2);
 }
 
@@ -46,6 +47,7 @@ TEST(CliArguments, DefaultsStayTheCoresDefaults) {
   EXPECT_FALSE(c.fields.json.has_value());
   EXPECT_TRUE(c.fields.settings.currents.empty());
   EXPECT_EQ(c.fields.settings.salt_scale, 0.0);
+  EXPECT_TRUE(c.fields.settings.share_rays);
   EXPECT_EQ(c.fields.threads, 0);
   EXPECT_EQ(parse({"--help"}).kind, Command::Kind::help);
   EXPECT_EQ(parse({"--version"}).kind, Command::Kind::version);

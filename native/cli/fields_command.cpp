@@ -62,6 +62,7 @@ Json settings_json(const FieldsCommand& command, const EnvironmentFields& fields
       .set("curvature_radius", s.curvature_radius)
       .set("max_accessibility", fields.max_accessibility)
       .set("accessibility_rays", s.accessibility_rays)
+      .set("share_rays", s.share_rays)
       .set("threads", command.threads > 0 ? Json(command.threads) : Json("all"));
 }
 

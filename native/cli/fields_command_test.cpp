@@ -48,7 +48,7 @@ TEST(CliFields, WritesEveryFieldAndAReport) {
   const std::string report = slurp(*command.json);
   for (const char* key : {"\"input\": \"" , "\"vertices\": 192", "\"triangles\": 384", "\"settings\"",
                           "\"salt_scale\"", "\"max_accessibility\"", "\"seed\": 9", "\"threads\": 1",
-                          "\"curvature_max\": {", "\"current_2\": {", "\"min\"", "\"mean\"",
+                          "\"share_rays\": true", "\"curvature_max\": {", "\"current_2\": {", "\"min\"", "\"mean\"",
                           "\"timings_seconds\"", "\"total\""})
     EXPECT_NE(report.find(key), std::string::npos) << key;
   for (const auto& path : {command.input, command.output, *command.json}) std::filesystem::remove(path);

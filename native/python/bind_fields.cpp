@@ -40,7 +40,7 @@ py::dict compute_fields(const py::array& vertices, const py::array& triangles, s
                         const std::vector<CurrentTuple>& currents, double salt_scale, std::uint64_t seed,
                         const std::vector<MeshPair>& occluders, double curvature_radius,
                         double max_accessibility, int accessibility_rays, int current_samples, int threads,
-                        const py::object& progress_callback) {
+                        const py::object& progress_callback, bool share_rays) {
   SurfaceMesh mesh = mesh_from_arrays(vertices, triangles, "mesh");
   const std::vector<SurfaceMesh> occluder_meshes = meshes_from_pairs(occluders, "occluder");
   FieldSettings settings;
@@ -53,6 +53,7 @@ py::dict compute_fields(const py::array& vertices, const py::array& triangles, s
   settings.max_accessibility = max_accessibility;
   settings.accessibility_rays = accessibility_rays;
   settings.current_samples = current_samples;
+  settings.share_rays = share_rays;
 
   Progress progress = make_progress(progress_callback);
   EnvironmentFields fields = run_released(threads, [&] {
@@ -111,7 +112,7 @@ void bind_fields(py::module_& m) {
   m.def("compute_fields", &compute_fields, py::arg("vertices"), py::arg("triangles"), py::arg("up"),
         py::arg("currents"), py::arg("salt_scale"), py::arg("seed"), py::arg("occluders"),
         py::arg("curvature_radius"), py::arg("max_accessibility"), py::arg("accessibility_rays"),
-        py::arg("current_samples"), py::arg("threads"), py::arg("progress"),
+        py::arg("current_samples"), py::arg("threads"), py::arg("progress"), py::arg("share_rays") = true,
         "Environment fields of seed 000 sect. 4.1 (see corrode.sim.compute_fields).");
   m.def("tendencies", &tendencies, py::arg("fields"), py::arg("weights"), py::arg("current_row"),
         "Tendency distributions of seed 000 sect. 4.1 (see corrode.sim.tendencies).");

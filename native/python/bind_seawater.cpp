@@ -55,6 +55,7 @@ py::dict simulate_seawater(const py::array& vertices, const py::array& triangles
   get("curvature_radius", s.fields.curvature_radius);
   get("accessibility_rays", s.fields.accessibility_rays);
   get("current_samples", s.fields.current_samples);
+  get("share_rays", s.fields.share_rays);
   if (options.contains("up")) {
     const auto up = options["up"].cast<std::tuple<double, double, double>>();
     s.fields.up = {std::get<0>(up), std::get<1>(up), std::get<2>(up)};

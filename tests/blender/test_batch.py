@@ -40,11 +40,12 @@ def test_batch_writes_attributes_into_saved_file():
         os.remove(out)
     proc = _batch(source, "--objects", "Torus", "--fields", "--seed", "7",
                   "--current", "1", "0", "0", "1.5", "20", "--current", "0", "0", "-1", "1", "10",
-                  "--preview", "pit", "--save", out)
+                  "--no-share-rays", "--preview", "pit", "--save", out)
     assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-2000:]
     assert "saved" in proc.stdout, proc.stdout[-1000:]
     bpy.ops.wm.open_mainfile(filepath=out)
     obj = bpy.data.objects["Torus"]
+    assert obj.corrode.share_rays is False
     names = ct.rust_attributes(obj.data)
     assert "rust_field_current_2" in names and len(names) == 6 + 2 + 6, names
     assert obj.corrode.seed == 7 and len(obj.corrode.currents) == 2

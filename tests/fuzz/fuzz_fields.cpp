@@ -55,6 +55,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     s.curvature_radius = in.flag() ? in.parameter(0, 2) : 0;
     s.max_accessibility = in.flag() ? in.parameter(0, 2) : 0;
     s.seed = in.u64();
+    s.share_rays = !in.flag();  // read last: older inputs keep their meaning (and share)
     Progress progress;
     check(mesh, s, compute_environment_fields(mesh, occluders, s, progress));
   });

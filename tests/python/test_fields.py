@@ -95,6 +95,35 @@ def test_an_occluder_shadows_the_current_and_bounds_accessibility():
     assert np.all(np.abs(covered["accessibility"][under] - 0.15) < 0.03)
 
 
+def test_share_rays_off_gives_each_vertex_its_own_estimate_on_dense_meshes():
+    # Edges of 0.01 m under a cap of 0.2 m: dense enough for neighbours to share their rays.
+    floor = shapes.plane(size=1.0, cells=100)
+    roof = shapes.flipped(shapes.plane(size=0.6, cells=6, z=0.15))
+    kwargs = dict(currents=[{"direction": (0.3, 0.2, -1), "spread": 20}], max_accessibility=0.2,
+                  accessibility_rays=16, occluders=[roof], seed=3)
+    shared = sim.compute_fields(*floor, **kwargs)
+    own = sim.compute_fields(*floor, share_rays=False, **kwargs)
+    other_seed = sim.compute_fields(*floor, share_rays=False, **{**kwargs, "seed": 4})
+    for name in ("accessibility", "current"):
+        assert not np.array_equal(shared[name], own[name]), name
+        # The same field to within the noise of another seed.
+        sharing = np.mean(np.abs(shared[name] - own[name]))
+        noise = np.mean(np.abs(other_seed[name] - own[name]))
+        assert 0 < sharing < 1.25 * noise, name
+    assert np.array_equal(shared["salt"], own["salt"])
+    # A coarse mesh shares nothing: the flag changes no bit there.
+    coarse = shapes.plane(size=1.0, cells=10)
+    assert all(np.array_equal(a, b) for a, b in zip(
+        sim.compute_fields(*coarse, **kwargs).values(),
+        sim.compute_fields(*coarse, share_rays=False, **kwargs).values()))
+
+
+@pytest.mark.parametrize("value", ["no", 0, 1, None])
+def test_share_rays_takes_only_true_or_false(value):
+    with pytest.raises(ValueError, match="share_rays must be True or False"):
+        sim.compute_fields(*shapes.plane(cells=2), share_rays=value)
+
+
 def test_progress_reports_stages_in_order_and_reaches_one():
     vertices, triangles, _ = shapes.torus(major=24, minor=8)
     seen = []

@@ -194,6 +194,19 @@ def test_cancel_raises_and_returns_nothing(torus):
     assert calls[-1] == "seawater steps"
 
 
+def test_share_rays_reaches_the_fields_of_the_run():
+    # Edges of 0.01 m under a cap of 0.2 m: the fields' rays are shared unless share_rays is off,
+    # and the L-system grows on the fields (its seeds and spread follow them).
+    plane = shapes.plane(size=1.0, cells=100)
+    roof = shapes.flipped(shapes.plane(size=0.6, cells=6, z=0.15))
+    kwargs = dict(currents=CURRENTS, seed=2, iterations=6, max_accessibility=0.2, occluders=[roof], **FAST)
+    shared = sim.simulate_seawater(*plane, **kwargs)
+    own = sim.simulate_seawater(*plane, share_rays=False, **kwargs)
+    again = sim.simulate_seawater(*plane, share_rays=False, **kwargs)
+    assert any(not np.array_equal(shared[k], own[k]) for k in sim.RUST_TYPES)
+    assert all(np.array_equal(own[k], again[k]) for k in sim.RUST_TYPES)
+
+
 @pytest.mark.parametrize("kwargs, message", [
     (dict(iterations=-1), "iterations"),
     (dict(frequency=0.4), "1/q"),
@@ -205,6 +218,7 @@ def test_cancel_raises_and_returns_nothing(torus):
     (dict(torpid_steps=0), "torpid_steps"),
     (dict(pit_trigger_deviations=-1), "pit_trigger_deviations"),
     (dict(weights={"rust": (0,) * 6}), "unknown rust types"),
+    (dict(share_rays="no"), "share_rays must be True or False"),
 ])
 def test_bad_parameters(torus, kwargs, message):
     with pytest.raises(ValueError, match=message):

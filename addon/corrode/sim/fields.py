@@ -17,7 +17,7 @@ FIELD_NAMES = (
 
 def compute_fields(vertices, triangles, *, up=(0.0, 0.0, 1.0), currents=(), salt_scale=None, seed=0,
                    occluders=(), curvature_radius=None, max_accessibility=None, accessibility_rays=32,
-                   current_samples=16, threads=None, progress=None):
+                   current_samples=16, share_rays=True, threads=None, progress=None):
     """Environment fields of a mesh, as a dict of float32 arrays keyed by FIELD_NAMES.
 
     vertices: (N, 3) float32/float64 world-space positions in metres.
@@ -33,6 +33,9 @@ def compute_fields(vertices, triangles, *, up=(0.0, 0.0, 1.0), currents=(), salt
         Set it to read curvature at a physical scale whatever the tessellation.
     max_accessibility: cap of the tangent-sphere radius in metres (None: 5% of the diagonal).
     accessibility_rays, current_samples: rays per vertex (and per current).
+    share_rays: where the mesh is dense against max_accessibility, neighbouring vertices share
+        their rays (half or a quarter of them, the same fields to within their seed noise);
+        False traces every sample at every vertex, slower on dense meshes.
     threads: worker threads (None: all cores); results do not depend on it.
     progress: callable(fraction, stage) -> bool|None, called on this thread; False cancels
         (raises Cancelled).
@@ -48,10 +51,11 @@ def compute_fields(vertices, triangles, *, up=(0.0, 0.0, 1.0), currents=(), salt
                                      allow_none=True)
     accessibility_rays = check.integer(accessibility_rays, "accessibility_rays", low=1, high=4096)
     current_samples = check.integer(current_samples, "current_samples", low=1, high=4096)
+    share_rays = check.flag(share_rays, "share_rays")
     threads = 0 if threads is None else check.integer(threads, "threads", low=1, high=1024)
     check.callback(progress)
 
     result = _native.compute_fields(
         v, t, up, current_list, salt_scale or 0.0, seed, occluder_list, curvature_radius or 0.0,
-        max_accessibility or 0.0, accessibility_rays, current_samples, threads, progress)
+        max_accessibility or 0.0, accessibility_rays, current_samples, threads, progress, share_rays)
     return {name: result[name] for name in FIELD_NAMES}

@@ -17,8 +17,8 @@ def simulate_seawater(vertices, triangles, *, iterations=69, seed=0, currents=()
                       trigger_deviations=1.5, pit_trigger_deviations=2.5, crack_trigger_deviations=2.0,
                       seeds_by_position=True,
                       occluders=(), up=(0.0, 0.0, 1.0), max_accessibility=None, salt_scale=None,
-                      curvature_radius=None, accessibility_rays=32, current_samples=16, threads=None,
-                      progress=None):
+                      curvature_radius=None, accessibility_rays=32, current_samples=16, share_rays=True,
+                      threads=None, progress=None):
     """Rust layers per vertex after `iterations` derivation steps.
 
     Returns a dict: "magnetite", "hematite", "blister", "deposit", "pit", "crack" (float32 (N,)
@@ -91,6 +91,7 @@ def simulate_seawater(vertices, triangles, *, iterations=69, seed=0, currents=()
         "curvature_radius": check.number(curvature_radius, "curvature_radius", low=0, allow_none=True) or 0.0,
         "accessibility_rays": check.integer(accessibility_rays, "accessibility_rays", low=1, high=4096),
         "current_samples": check.integer(current_samples, "current_samples", low=1, high=4096),
+        "share_rays": check.flag(share_rays, "share_rays"),
     }
     occluder_list = check.occluders(occluders)
     threads = 0 if threads is None else check.integer(threads, "threads", low=1, high=1024)

@@ -99,6 +99,13 @@ def integer(value, name, *, low=None, high=None):
     return x
 
 
+def flag(value, name):
+    """True or False (a numpy bool too); not a string or a number, whose truth would be a guess."""
+    if not isinstance(value, (bool, np.bool_)):
+        raise ValueError(f"{name} must be True or False, got {value!r}")
+    return bool(value)
+
+
 def callback(value, name="progress"):
     if value is not None and not callable(value):
         raise ValueError(f"{name} must be callable(fraction, stage) or None")

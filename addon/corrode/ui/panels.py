@@ -102,6 +102,7 @@ class CORRODE_PT_fields(CorrodePanel, Panel):
         col = layout.column(align=True)
         col.prop(settings, "accessibility_rays", text="Rays")
         col.prop(settings, "current_samples", text="Current Samples")
+        col.prop(settings, "share_rays")
         if len(settings.currents) > 1:
             layout.prop(settings, "tendency_current")
         draw_run(layout, obj, "fields", "corrode.compute_fields")

@@ -174,6 +174,11 @@ class CorrodeObjectSettings(SeawaterSettings, AtmosphericSettings, BakeSettings,
                                     description="Rays per vertex for accessibility")
     current_samples: IntProperty(name="Current Samples", default=16, min=1, max=4096,
                                  description="Samples per vertex and current over the current's disk")
+    share_rays: BoolProperty(
+        name="Share Rays", default=True,
+        description="On dense meshes neighbouring vertices share their rays: two to four times "
+                    "faster, the same fields to within their noise. Off: every vertex traces all "
+                    "of its rays")
     use_occluders: BoolProperty(
         name="Other Objects Occlude", default=True,
         description="Other visible mesh objects shadow currents and bound accessibility")
@@ -218,6 +223,7 @@ class CorrodeObjectSettings(SeawaterSettings, AtmosphericSettings, BakeSettings,
             "max_accessibility": self.max_accessibility or None,
             "accessibility_rays": int(self.accessibility_rays),
             "current_samples": int(self.current_samples),
+            "share_rays": bool(self.share_rays),
         }
 
 

@@ -140,17 +140,20 @@ EnvironmentFields compute_environment_fields(const SurfaceMesh& mesh,
   progress.report(bounds[1], stages[1]);
   const RayScene scene(mesh, occluders);
   const std::vector<std::uint32_t> order = spatial_order(mesh);  // for every ray stage
-  // Dense regions share rays among neighbours at the fields' scale (ray_sharing.h).
-  const RaySharing sharing = plan_ray_sharing(mesh, order, fields.max_accessibility);
+  // Dense regions share rays among neighbours at the fields' scale (ray_sharing.h), unless the
+  // settings ask for every ray.
+  const RaySharing plan =
+      settings.share_rays ? plan_ray_sharing(mesh, order, fields.max_accessibility) : RaySharing{};
+  const RaySharing* sharing = settings.share_rays ? &plan : nullptr;
   fields.accessibility = compute_accessibility(mesh, scene, fields.max_accessibility,
                                                settings.accessibility_rays, settings.seed, span(1),
-                                               order, &sharing);
+                                               order, sharing);
   for (std::size_t k = 0; k < settings.currents.size(); ++k) {
     // Each current jitters its samples independently of the others.
     const std::uint64_t seed = hash_combine(settings.seed, kCurrentSeedStream, k);
     fields.current.push_back(compute_current(mesh, scene, settings.currents[k],
                                              settings.current_samples, seed, span(2 + k),
-                                             order, &sharing));
+                                             order, sharing));
   }
 
   fields.salt = compute_salt(mesh, fields.salt_scale, settings.seed, span(stages.size() - 1));

@@ -36,6 +36,11 @@ struct FieldSettings {
   // --- accessibility ---
   double max_accessibility = 0;  // cap of the tangent-sphere radius, metres; 0 = 5% of bbox diagonal
   int accessibility_rays = 32;   // hemisphere directions per vertex
+  // --- both ray fields ---
+  // Where the mesh is dense against the accessibility cap, neighbouring vertices share their rays
+  // (ray_sharing.h): half or a quarter of the rays, the same fields to within their seed noise.
+  // Off: every vertex traces all of its samples (each vertex's own estimate, as on coarse meshes).
+  bool share_rays = true;
 };
 
 struct EnvironmentFields {

@@ -7,7 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "core/fields/accessibility.h"
 #include "core/mesh/shape_generators.h"
+#include "core/rays/ray_scene.h"
 #include "core/util/errors.h"
 
 namespace corrode {
@@ -129,6 +131,48 @@ TEST(EnvironmentFields, IsDeterministic) {
   EXPECT_EQ(a.curvature_mean, b.curvature_mean);
   // Two identical currents still draw their own jitter.
   EXPECT_NE(a.current[0], a.current[1]);
+}
+
+TEST(EnvironmentFields, SharingRaysCanBeTurnedOffForEveryVertexsOwnEstimate) {
+  // Edges of 0.01 against a cap of 0.2: neighbours share their rays four ways (ray_sharing.h).
+  const SurfaceMesh ground = shapes::plane(1.0, 100);
+  const std::vector<SurfaceMesh> box = {shapes::translated(shapes::box(0.3, 0.3, 0.3, 3), {0, 0, 0.25})};
+  FieldSettings settings;
+  settings.currents = {{{0.3, 0.2, -1}, 1.0, 20.0}};
+  settings.max_accessibility = 0.2;
+  settings.accessibility_rays = 16;
+  settings.seed = 5;
+  const EnvironmentFields shared = fields_of(ground, settings, box);
+  settings.share_rays = false;
+  const EnvironmentFields own = fields_of(ground, settings, box);
+
+  // Off: the accessibility of all rays at every vertex, bit for bit.
+  const RayScene scene(ground, box);
+  Progress progress;
+  const std::vector<float> all_rays =
+      compute_accessibility(ground, scene, 0.2, 16, 5, Progress::Span(progress, 0, 1, "a"));
+  EXPECT_EQ(own.accessibility, all_rays);
+  // On: other bits, the same field to within the noise of another seed of all rays.
+  EXPECT_NE(shared.accessibility, own.accessibility);
+  EXPECT_NE(shared.current[0], own.current[0]);
+  settings.seed = 6;
+  const EnvironmentFields other_seed = fields_of(ground, settings, box);
+  const auto mean_difference = [&](const std::vector<float>& a, const std::vector<float>& b) {
+    double sum = 0;
+    for (std::size_t v = 0; v < a.size(); ++v) sum += std::abs(a[v] - b[v]);
+    return sum / static_cast<double>(a.size());
+  };
+  const double sharing = mean_difference(shared.accessibility, own.accessibility);
+  const double noise = mean_difference(other_seed.accessibility, own.accessibility);
+  RecordProperty("accessibility_shared_vs_own", std::to_string(sharing));
+  RecordProperty("accessibility_seed_noise", std::to_string(noise));
+  EXPECT_GT(noise, 0);
+  EXPECT_LT(sharing, 1.25 * noise);
+  EXPECT_LT(mean_difference(shared.current[0], own.current[0]),
+            1.25 * mean_difference(other_seed.current[0], own.current[0]));
+  // Neither touches the fields without rays.
+  EXPECT_EQ(shared.salt, own.salt);
+  EXPECT_EQ(shared.curvature_max, own.curvature_max);
 }
 
 TEST(EnvironmentFields, ReportsNamedStagesInOrder) {
