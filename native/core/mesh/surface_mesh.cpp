@@ -137,14 +137,22 @@ void SurfaceMesh::build_triangle_geometry() {
       if (a == b || b == c || a == c) continue;
       const Vec3 e1 = positions_[b] - positions_[a];
       const Vec3 e2 = positions_[c] - positions_[a];
-      const Vec3 n = cross(e1, e2);
-      const double twice_area = length(n);
+      // Below 2^-500 the squares in length() go subnormal and lose their bits, so the normal of
+      // a triangle some 1e-80 m across would not be a unit vector: its cross product is measured
+      // scaled up by an exact power of two (a factor of 1, and the same bits, for every other).
+      const Vec3 cross_product = cross(e1, e2);
+      const double largest =
+          std::max({std::abs(cross_product.x), std::abs(cross_product.y), std::abs(cross_product.z)});
+      const double up = largest < 0x1p-500 ? 0x1p600 : 1.0;
+      const Vec3 n = cross_product * up;
+      const double scaled_twice_area = length(n);
+      const double twice_area = scaled_twice_area / up;
       // Zero area relative to the edges' own scale, so tiny but well-shaped triangles survive.
       const double scale = std::max({length_squared(e1), length_squared(e2), length_squared(e2 - e1)});
       if (!(twice_area > 1e-12 * scale) || !std::isfinite(twice_area)) continue;
       degenerate_[t] = 0;
       areas_[t] = 0.5 * twice_area;
-      face_normals_[t] = n / twice_area;
+      face_normals_[t] = n / scaled_twice_area;
       edge_sums[t] = length(e1) + length(e2) + length(e2 - e1);
     }
   });

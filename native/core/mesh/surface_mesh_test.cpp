@@ -95,5 +95,19 @@ TEST(SurfaceMesh, TinyButWellShapedTrianglesSurvive) {
   EXPECT_NEAR(mesh.vertex_normal(0).z, 1.0, 1e-9);
 }
 
+TEST(SurfaceMesh, TrianglesFarBelowAMetreKeepUnitNormalsAndTheirArea) {
+  // The cross product of edges of 1e-81 m is 1e-162: its square is subnormal.
+  for (const double s : {1e-81, 1e-120, 1e-150}) {
+    const SurfaceMesh mesh({{0, 0, 0}, {s, 0, 0}, {0, s, 0}, {0, 0, s}}, {{{0, 1, 2}}, {{0, 3, 1}}});
+    for (std::size_t t = 0; t < 2; ++t) {
+      ASSERT_FALSE(mesh.is_degenerate(t)) << s;
+      EXPECT_NEAR(length(mesh.triangle_normal(t)), 1.0, 1e-12) << s;
+      EXPECT_NEAR(mesh.triangle_area(t) / (0.5 * s * s), 1.0, 1e-12) << s;
+    }
+    EXPECT_NEAR(mesh.triangle_normal(0).z, 1.0, 1e-12);
+    EXPECT_NEAR(mesh.triangle_normal(1).y, 1.0, 1e-12);
+  }
+}
+
 }  // namespace
 }  // namespace corrode
