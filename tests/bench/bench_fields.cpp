@@ -7,10 +7,12 @@
 //
 //   corrode_bench [--sizes 10k,100k,1m,scene (default); also 4m, 1m-shuffled, or none]
 //                 [--stages ingest,curvature,...] [--json build/bench.json] [--threads N]
+//                 [--no-share-rays]
 //
 // --stages runs only those stages (and what they need: the scene for the ray stages, the fields
 // for tendencies), so that tests/bench/run_suite.py can run each (mesh, stage) in a
-// process of its own and read its peak memory.
+// process of its own and read its peak memory. --no-share-rays runs the ray stages as
+// FieldSettings::share_rays = false does: every vertex traces all of its samples.
 #include <sys/resource.h>
 #include <tbb/global_control.h>
 #include <tbb/task_arena.h>
@@ -143,8 +145,9 @@ SurfaceMesh ingest(const RawArrays& raw) {
                                std::span<const std::int32_t>(raw.triangles));
 }
 
-FieldSettings bench_settings() {
+FieldSettings bench_settings(bool share_rays) {
   FieldSettings s;  // 32 accessibility rays, 16 current samples
+  s.share_rays = share_rays;
   s.currents = {{{1, 0, -0.2}, 1.0, 15.0}, {{0, 1, -0.2}, 0.8, 15.0}, {{-1, -1, 0.1}, 0.5, 25.0}};
   s.seed = 2024;
   return s;
@@ -163,9 +166,9 @@ const std::vector<std::string> kStages = {"ingest", "curvature", "scene",      "
                                           "currents", "salt",     "fields",     "tendencies",
                                           "seawater"};
 
-std::vector<Row> run_case(const Case& c, const std::set<std::string>& stages) {
+std::vector<Row> run_case(const Case& c, const std::set<std::string>& stages, bool share_rays) {
   const auto want = [&](const char* key) { return stages.count(key) != 0; };
-  const FieldSettings settings = bench_settings();
+  const FieldSettings settings = bench_settings(share_rays);
   const SurfaceMesh& mesh = c.mesh;
   const double diagonal = mesh.bounding_diagonal();
   const double max_radius = 0.05 * diagonal;
@@ -223,7 +226,12 @@ std::vector<Row> run_case(const Case& c, const std::set<std::string>& stages) {
   const std::vector<std::uint32_t> order =
       want("accessibility") || want("currents") ? spatial_order(mesh) : std::vector<std::uint32_t>{};
   // And the rays the stages share on dense meshes (core/fields/ray_sharing.h), for the replays.
-  const RaySharing sharing = order.empty() ? RaySharing{} : plan_ray_sharing(mesh, order, max_radius);
+  const RaySharing sharing =
+      order.empty() || !share_rays ? RaySharing{} : plan_ray_sharing(mesh, order, max_radius);
+  // The plan a stage makes for itself, as compute_environment_fields does (none without sharing).
+  const auto stage_plan = [&](std::span<const std::uint32_t> visit) {
+    return share_rays ? plan_ray_sharing(mesh, visit, max_radius) : RaySharing{};
+  };
   if (want("accessibility")) {
     Row r = row("accessibility");
     std::vector<float> field;
@@ -231,9 +239,10 @@ std::vector<Row> run_case(const Case& c, const std::set<std::string>& stages) {
     // the stage (the fields make them once for every ray stage).
     auto stage = [&] {
       const std::vector<std::uint32_t> visit = spatial_order(mesh);
-      const RaySharing plan = plan_ray_sharing(mesh, visit, max_radius);
+      const RaySharing plan = stage_plan(visit);
       field = compute_accessibility(mesh, *scene, max_radius, settings.accessibility_rays,
-                                    settings.seed, span("accessibility"), visit, &plan);
+                                    settings.seed, span("accessibility"), visit,
+                                    share_rays ? &plan : nullptr);
     };
     // Stage and replay alternate so that load from elsewhere falls on both alike.
     const Seconds first = timed(stage);
@@ -268,10 +277,11 @@ std::vector<Row> run_case(const Case& c, const std::set<std::string>& stages) {
     // The visiting order computed once for the three, as compute_environment_fields does.
     auto stage = [&] {
       const std::vector<std::uint32_t> visit = spatial_order(mesh);
-      const RaySharing plan = plan_ray_sharing(mesh, visit, max_radius);
+      const RaySharing plan = stage_plan(visit);
       for (std::size_t k = 0; k < k_count; ++k)
         fields[k] = compute_current(mesh, *scene, settings.currents[k], settings.current_samples,
-                                    settings.seed + k, span("current"), visit, &plan);
+                                    settings.seed + k, span("current"), visit,
+                                    share_rays ? &plan : nullptr);
     };
     const Seconds first = timed(stage);
     r.peak_rss = peak_rss();
@@ -429,6 +439,7 @@ int run(int argc, char** argv) {
   std::set<std::string> stages(kStages.begin(), kStages.end());
   std::string json = "build/bench.json";
   int threads = 0;
+  bool share_rays = true;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     const bool has_value = i + 1 < argc;
@@ -447,11 +458,13 @@ int run(int argc, char** argv) {
       json = argv[++i];
     } else if (arg == "--threads" && has_value) {
       threads = std::atoi(argv[++i]);
+    } else if (arg == "--no-share-rays") {
+      share_rays = false;
     } else {
       std::fprintf(stderr,
                    "usage: corrode_bench [--sizes 10k,100k,1m,4m,scene,1m-shuffled] [--stages ingest,curvature,"
                    "scene,accessibility,currents,salt,fields,tendencies,seawater] [--json PATH] "
-                   "[--threads N]\n");
+                   "[--threads N] [--no-share-rays]\n");
       return 2;
     }
   }
@@ -471,7 +484,7 @@ int run(int argc, char** argv) {
   for (const std::string& size : sizes) {
     if (size == "none") continue;  // start-up only: the baseline of run_suite.py's peak memory
     const Case c = make_case(size);
-    for (const Row& r : run_case(c, stages)) {
+    for (const Row& r : run_case(c, stages, share_rays)) {
       std::printf("%s\n", format_row(r).c_str());
       std::fflush(stdout);
       all.push_back(r);

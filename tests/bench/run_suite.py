@@ -2,7 +2,7 @@
 
     python3 tests/bench/run_suite.py --build build [--blender blender] [--sizes 10k,100k,1m,4m]
         [--json build/bench/suite.json] [--parts fields,atmospheric,bake,blender]
-        [--threads-size 100k] [--no-scene]
+        [--threads-size 100k] [--no-scene] [--no-share-rays]
 
 Runs, each (mesh, stage) as a child process whose peak resident set is read from wait4():
   - corrode_bench: mesh ingest, curvature, ray scene, accessibility, currents, salt, all fields,
@@ -61,6 +61,8 @@ def arguments():
     parser.add_argument("--bake-resolution", type=int, default=4096, help="of the Cycles comparison")
     parser.add_argument("--ao-sizes", default="10k,100k",
                         help="Blender sizes with the Cycles AO bake beside the fields (1m: ~4 min more)")
+    parser.add_argument("--no-share-rays", action="store_true",
+                        help="every vertex traces all of its rays (FieldSettings::share_rays off)")
     parser.add_argument("--json")
     parser.add_argument("--report", help="only print the table and targets of this suite.json again")
     args = parser.parse_args()
@@ -101,12 +103,13 @@ def say(text):
 # --- native stages --------------------------------------------------------------------------
 
 def run_fields(args, binary, work, log, rows):
+    sharing = ["--no-share-rays"] if args.no_share_rays else []
     _, baseline = child([binary, "--sizes", "none", "--json", os.path.join(work, "none.json")], log)
     cases = list(args.sizes) + ([] if args.no_scene else ["scene"])
     for size in cases:
         for stage in FIELD_STAGES:
             out = os.path.join(work, f"fields_{size}_{stage.replace(',', '_')}.json")
-            seconds, peak = child([binary, "--sizes", size, "--stages", stage, "--json", out], log)
+            seconds, peak = child([binary, "--sizes", size, "--stages", stage, "--json", out] + sharing, log)
             data = load(out)
             for r in data["rows"]:
                 if r["stage"] in ROW_OF_STAGE[stage]:
@@ -120,7 +123,7 @@ def run_fields(args, binary, work, log, rows):
     size = args.threads_size if args.threads_size in cases else cases[min(1, len(cases) - 1)]
     out = os.path.join(work, f"fields_{size}_1thread.json")
     seconds, _ = child([binary, "--sizes", size, "--stages", ",".join(THREAD_STAGES), "--threads", "1",
-                        "--json", out], log)
+                        "--json", out] + sharing, log)
     say(f"  corrode_bench {size:>5} 1 thread      {seconds:7.1f} s")
     one = {r["stage"]: r for r in load(out)["rows"]}
     for r in rows:
@@ -383,7 +386,8 @@ def main():
         load_before = f.read().split()[:3]
     rows, comparisons = [], []
     say(f"run_suite: sizes {','.join(args.sizes)}{'' if args.no_scene else ' + scene'}, "
-        f"{os.cpu_count()} CPUs, load {' '.join(load_before)}; children's output in {log}")
+        f"{os.cpu_count()} CPUs, load {' '.join(load_before)}"
+        f"{', every vertex tracing all of its rays' if args.no_share_rays else ''}; children's output in {log}")
     if "fields" in args.parts:
         run_fields(args, os.path.join(bench, "corrode_bench"), work, log, rows)
     if "atmospheric" in args.parts:
@@ -396,7 +400,7 @@ def main():
         load_after = f.read().split()[:3]
     elapsed = time.perf_counter() - start
     report(args, rows, {"load_before": load_before, "load_after": load_after, "seconds": elapsed,
-                        "comparisons": comparisons})
+                        "comparisons": comparisons, "share_rays": not args.no_share_rays})
     say(f"suite took {elapsed / 60:.1f} min, load {' '.join(load_before)} before, "
         f"{' '.join(load_after)} after")
     return 0
