@@ -86,7 +86,7 @@ std::vector<SurfaceMesh> meshes_from_pairs(const std::vector<MeshPair>& pairs, c
   return out;
 }
 
-py::array_t<float> to_numpy(const std::vector<float>& values) {
+py::array_t<float> to_numpy(std::span<const float> values) {
   py::array_t<float> out(static_cast<py::ssize_t>(values.size()));
   std::copy(values.begin(), values.end(), out.mutable_data());
   return out;

@@ -6,6 +6,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include <span>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -26,6 +27,6 @@ SurfaceMesh mesh_from_arrays(const py::array& vertices, const py::array& triangl
 using MeshPair = std::tuple<py::array, py::array>;
 std::vector<SurfaceMesh> meshes_from_pairs(const std::vector<MeshPair>& pairs, const std::string& what);
 // 1D float32 array of a copy of values.
-py::array_t<float> to_numpy(const std::vector<float>& values);
+py::array_t<float> to_numpy(std::span<const float> values);
 
 }  // namespace corrode::python

@@ -159,7 +159,7 @@ std::vector<float> compute_current(const SurfaceMesh& mesh, const RayScene& scen
   // count at once (still water), the others are traced; it keeps which it traced, which saw the
   // current, and the two sums of its own samples' terms (each in sample order).
   // One block, untouched until the first pass writes each vertex's entry on the thread that
-  // traces it (on huge pages from 8 MiB: fresh pages cost more than the work on a virtual machine).
+  // traces it (on huge pages from 4 MiB: fresh pages cost more than the work on a virtual machine).
   struct OwnSamples {
     std::uint64_t traced, open;  // bit s: sample s traced, and seeing the current
     double still, lit;           // sums of the terms of own samples facing away, and traced and lit

@@ -77,7 +77,7 @@ NormalisedFactors normalise_factors(const EnvironmentFields& fields, std::size_t
   float strongest = 0;
   for (const auto& row : fields.current)
     for (float x : row) strongest = std::max(strongest, std::fabs(x));
-  for (std::size_t k = 0; k < 5; ++k) f[k].resize(n);
+  for (std::size_t k = 0; k < kFactorCount; ++k) f[k].resize(n);
   for_vertices(n, [&](std::size_t begin, std::size_t end) {
     for (std::size_t v = begin; v < end; ++v) {
       // M, G: signed curvatures, convex (and synclastic) above 0.5, concave (and saddle) below.
@@ -92,22 +92,22 @@ NormalisedFactors normalise_factors(const EnvironmentFields& fields, std::size_t
       // water below 0.5; one scale for every current keeps their relative velocities (seed 000
       // Fig. 13). No currents, or none moving: a neutral 0.5.
       f[4][v] = strongest > 0 ? 0.5f + 0.5f * fields.current[current_row][v] / strongest : 0.5f;
+      // S: the salt noise is already in [0, 1].
+      f[5][v] = fields.salt[v];
     }
   });
-  // S: the salt noise is already in [0, 1].
-  f[5] = fields.salt;
   return out;
 }
 
-std::array<std::vector<float>, kRustTypeCount> compute_tendencies(const NormalisedFactors& factors,
-                                                                  const TendencyWeights& weights) {
+std::array<VertexRow, kRustTypeCount> compute_tendencies(const NormalisedFactors& factors,
+                                                         const TendencyWeights& weights) {
   const std::size_t n = factors.factor[0].size();
   for (const auto& row : weights)
     for (double w : row)
       if (!std::isfinite(w)) throw InvalidInput("tendency weights must be finite");
   for (const auto& x : factors.factor)
     if (x.size() != n) throw InvalidInput("tendency factors differ in length");
-  std::array<std::vector<float>, kRustTypeCount> out;
+  std::array<VertexRow, kRustTypeCount> out;
   for (auto& t : out) t.resize(n);
   for_vertices(n, [&](std::size_t begin, std::size_t end) {
     for (std::size_t type = 0; type < kRustTypeCount; ++type) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/fields/environment_fields.h"
+#include "core/util/large_buffer.h"
 
 namespace corrode {
 
@@ -29,10 +30,14 @@ using TendencyWeights = std::array<std::array<double, kFactorCount>, kRustTypeCo
 // Seed 000 Table 2.
 TendencyWeights table2_weights();
 
+// Rows of N values filled in parallel: never zero-filled first, and on huge pages when large
+// (LargeVector). A run computes them once per current, for every vertex of the mesh.
+using VertexRow = LargeVector<float>;
+
 // The fields mapped to comparable [0, 1] factors before weighting (see tendency.cpp for each
 // mapping and why). One row per factor, each of length N.
 struct NormalisedFactors {
-  std::array<std::vector<float>, kFactorCount> factor;
+  std::array<VertexRow, kFactorCount> factor;
 };
 
 // `current_row` picks the current in force (a row of fields.current); with no currents the
@@ -40,7 +45,7 @@ struct NormalisedFactors {
 NormalisedFactors normalise_factors(const EnvironmentFields& fields, std::size_t current_row);
 
 // T per type: tendency[type - 1][v].
-std::array<std::vector<float>, kRustTypeCount> compute_tendencies(const NormalisedFactors& factors,
-                                                                  const TendencyWeights& weights);
+std::array<VertexRow, kRustTypeCount> compute_tendencies(const NormalisedFactors& factors,
+                                                         const TendencyWeights& weights);
 
 }  // namespace corrode

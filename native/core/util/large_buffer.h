@@ -1,5 +1,5 @@
 // Large buffers (maps, mesh arrays of millions of elements): allocated without zero-filling and,
-// from 8 MiB, straight from the kernel on transparent huge pages. A stage that makes such a
+// from 4 MiB, straight from the kernel on transparent huge pages. A stage that makes such a
 // buffer writes every element of it in parallel, so its pages are first touched by the threads
 // that use them instead of by a serial memset; with 2 MiB pages a 64 MiB plane takes some 32 page
 // faults instead of 16000, which on a virtual machine cost as much as the work they wait on.
@@ -28,7 +28,7 @@ namespace corrode {
 namespace large_buffer {
 
 constexpr std::size_t kHugePage = std::size_t{2} << 20;
-constexpr std::size_t kThreshold = std::size_t{8} << 20;  // below this, the heap serves better
+constexpr std::size_t kThreshold = std::size_t{4} << 20;  // below this, the heap serves better
 
 inline std::size_t rounded(std::size_t bytes) { return (bytes + kHugePage - 1) / kHugePage * kHugePage; }
 

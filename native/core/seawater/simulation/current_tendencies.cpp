@@ -15,7 +15,10 @@ CurrentTendencies::CurrentTendencies(const SurfaceMesh& mesh, const SurfaceGraph
   // 18 a node for every current per node.
   if (form == Form::Smaller)
     form = 3 * mesh.vertex_count() < 2 * graph.node_count() ? Form::PerVertex : Form::PerNode;
-  (form == Form::PerVertex ? per_vertex_ : per_node_).resize(count_);
+  if (form == Form::PerVertex)
+    per_vertex_.resize(count_);
+  else
+    per_node_.resize(count_);
   for (std::size_t c = 0; c < count_; ++c) {
     auto per_vertex = compute_tendencies(normalise_factors(fields, c), weights);
     if (form == Form::PerVertex) {

@@ -40,7 +40,7 @@ class CurrentTendencies {
   const SurfaceGraph& graph_;
   std::size_t count_ = 0;
   std::vector<TypeArrays> per_node_;    // [current], in the per-node form
-  std::vector<TypeArrays> per_vertex_;  // [current], in the per-vertex form
+  std::vector<std::array<VertexRow, kRustTypeCount>> per_vertex_;  // [current], in the per-vertex form
   TypeArrays nodes_;                    // per-vertex form: the nodes' values under `nodes_current_`
   std::size_t nodes_current_ = std::numeric_limits<std::size_t>::max();
 };
