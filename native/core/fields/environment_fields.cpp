@@ -1,8 +1,5 @@
 #include "core/fields/environment_fields.h"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -18,6 +15,7 @@
 #include "core/rays/ray_scene.h"
 #include "core/util/errors.h"
 #include "core/util/memory_budget.h"
+#include "core/util/parallel.h"
 #include "core/util/random.h"
 
 namespace corrode {
@@ -69,15 +67,16 @@ void validate(const FieldSettings& s) {
 
 // Saturating at float's range: curvatures of sub-micrometre triangles (1/m^2 beyond 1e38) would
 // otherwise turn into infinities the host stores and the tendency normalisation turns into NaN.
+// Vertices per parallel task of the passes below (each vertex alone: the split changes no bit).
+constexpr std::size_t kVerticesPerBlock = 16384;
+
 std::vector<float> to_float(std::span<const double> values) {
   constexpr double kLargest = std::numeric_limits<float>::max();
   std::vector<float> out(values.size());
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, values.size(), 16384),
-                    [&](const tbb::blocked_range<std::size_t>& r) {
-                      for (std::size_t i = r.begin(); i != r.end(); ++i)
-                        out[i] = std::isnan(values[i]) ? 0.f
-                                                       : static_cast<float>(std::clamp(values[i], -kLargest, kLargest));
-                    });
+  parallel_blocks(values.size(), kVerticesPerBlock, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i != end; ++i)
+      out[i] = std::isnan(values[i]) ? 0.f : static_cast<float>(std::clamp(values[i], -kLargest, kLargest));
+  });
   return out;
 }
 
@@ -128,13 +127,12 @@ EnvironmentFields compute_environment_fields(const SurfaceMesh& mesh,
   // Orientation of seed 000 sect. 4.1: the normal against gravity, -1 on undersides.
   const Vec3 up = normalized(settings.up);
   fields.orientation.resize(mesh.vertex_count());
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.vertex_count(), 16384),
-                    [&](const tbb::blocked_range<std::size_t>& r) {
-                      for (std::size_t v = r.begin(); v != r.end(); ++v) {
-                        const double o = std::clamp(dot(mesh.vertex_normal(v), up), -1.0, 1.0);
-                        fields.orientation[v] = static_cast<float>(o);
-                      }
-                    });
+  parallel_blocks(mesh.vertex_count(), kVerticesPerBlock, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t v = begin; v != end; ++v) {
+      const double o = std::clamp(dot(mesh.vertex_normal(v), up), -1.0, 1.0);
+      fields.orientation[v] = static_cast<float>(o);
+    }
+  });
 
   // One scene serves accessibility and every current.
   progress.report(bounds[1], stages[1]);

@@ -11,6 +11,7 @@
 
 #include "core/math/angle_from_cosine.h"
 #include "core/mesh/mesh_validation.h"
+#include "core/util/parallel.h"
 
 namespace corrode {
 
@@ -19,12 +20,6 @@ namespace {
 // Elements per parallel task. Every pass computes each element from the arrays alone, so the
 // split never changes a result; the bounds combine their blocks in order (see bounds_of).
 constexpr std::size_t kGrain = 4096;
-
-template <class Body>
-void parallel_blocks(std::size_t count, Body&& body) {
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, kGrain),
-                    [&](const tbb::blocked_range<std::size_t>& r) { body(r.begin(), r.end()); });
-}
 
 Vec3 min3(const Vec3& a, const Vec3& b) {
   return {std::min(a.x, b.x), std::min(a.y, b.y), std::min(a.z, b.z)};
@@ -84,7 +79,7 @@ void SurfaceMesh::validate_and_bound() {
     bounds_max_ = max3(bounds_max_, b.hi);
   }
   std::atomic<bool> triangles_accepted{true};
-  parallel_blocks(m, [&](std::size_t begin, std::size_t end) {
+  parallel_blocks(m, kGrain, [&](std::size_t begin, std::size_t end) {
     bool accepted = true;
     for (std::size_t t = begin; t < end; ++t)
       accepted = accepted && mesh_validation::triangle_accepted(triangles_[t], n);
@@ -127,7 +122,7 @@ void SurfaceMesh::build_triangle_geometry() {
   // Each triangle's edge lengths go to edge_sums_, summed afterwards in triangle order: the mean
   // is then the same to the last bit however the triangles were shared among threads.
   const MeshArray<double> edge_sums = edge_sums_;
-  parallel_blocks(m, [&](std::size_t begin, std::size_t end) {
+  parallel_blocks(m, kGrain, [&](std::size_t begin, std::size_t end) {
     for (std::size_t t = begin; t < end; ++t) {
       degenerate_[t] = 1;
       areas_[t] = 0.0;
@@ -192,7 +187,7 @@ void SurfaceMesh::build_vertex_normals_and_neighbours() {
   const std::size_t n = positions_.size();
   // A vertex's neighbours are gathered, sorted and made unique in room_ at twice its triangle
   // row's offset, then packed at the head of room_ once the rows' lengths are known.
-  parallel_blocks(n, [&](std::size_t begin, std::size_t end) {
+  parallel_blocks(n, kGrain, [&](std::size_t begin, std::size_t end) {
     for (std::size_t v = begin; v < end; ++v) {
       // Angle-weighted normal, summed in the row's (ascending triangle) order.
       Vec3 sum{};

@@ -1,7 +1,5 @@
 #include "core/seawater/tendency.h"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
 
 #include <algorithm>
@@ -9,6 +7,7 @@
 #include <limits>
 
 #include "core/util/errors.h"
+#include "core/util/parallel.h"
 
 namespace corrode {
 
@@ -38,12 +37,6 @@ double abs_quantile(const std::vector<float>& values, double q) {
 
 // Vertices per parallel task: every vertex is computed alone, so the split changes no bit.
 constexpr std::size_t kGrain = 16384;
-
-template <class Body>
-void for_vertices(std::size_t n, Body&& body) {
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, kGrain),
-                    [&](const tbb::blocked_range<std::size_t>& r) { body(r.begin(), r.end()); });
-}
 
 // Signed field -> [0, 1] with 0 at 0.5, scaled by `scale` (the 95th percentile of |x|) and
 // clamped, so a few extreme vertices (a sharp corner, a sliver) cannot flatten the rest.
@@ -78,7 +71,7 @@ NormalisedFactors normalise_factors(const EnvironmentFields& fields, std::size_t
   for (const auto& row : fields.current)
     for (float x : row) strongest = std::max(strongest, std::fabs(x));
   for (std::size_t k = 0; k < kFactorCount; ++k) f[k].resize(n);
-  for_vertices(n, [&](std::size_t begin, std::size_t end) {
+  parallel_blocks(n, kGrain, [&](std::size_t begin, std::size_t end) {
     for (std::size_t v = begin; v < end; ++v) {
       // M, G: signed curvatures, convex (and synclastic) above 0.5, concave (and saddle) below.
       f[0][v] = signed_robust(fields.curvature_max[v], scale_max);
@@ -109,7 +102,7 @@ std::array<VertexRow, kRustTypeCount> compute_tendencies(const NormalisedFactors
     if (x.size() != n) throw InvalidInput("tendency factors differ in length");
   std::array<VertexRow, kRustTypeCount> out;
   for (auto& t : out) t.resize(n);
-  for_vertices(n, [&](std::size_t begin, std::size_t end) {
+  parallel_blocks(n, kGrain, [&](std::size_t begin, std::size_t end) {
     for (std::size_t type = 0; type < kRustTypeCount; ++type) {
       float* t = out[type].data();
       std::fill(t + begin, t + end, 0.f);

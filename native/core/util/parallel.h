@@ -13,6 +13,15 @@
 
 namespace corrode {
 
+// Calls body(begin, end) on ranges of about `grain` elements that cover [0, count) once, in
+// parallel, without progress: for passes too quick to report on (a mesh's derived arrays, a
+// field's conversion). Each element computed alone, the split changes no result.
+template <class Body>
+void parallel_blocks(std::size_t count, std::size_t grain, Body&& body) {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, grain),
+                    [&](const tbb::blocked_range<std::size_t>& r) { body(r.begin(), r.end()); });
+}
+
 // Calls range_body(begin, end) on consecutive ranges that cover [0, count) once, in parallel,
 // reporting through span after each chunk. For bodies with scratch space to set up once per
 // range rather than once per index.
