@@ -384,13 +384,13 @@ Replay replay_current_shared(const SurfaceMesh& mesh, const RayScene& scene, con
       field[v] = own_still[v] + own_lit[v];
       const ConeSampler::Vertex sampler = cone.at(v);
       const int k = plan.factor[v];
-      for (int c0 = 0; c0 < k; ++c0) {
-        if (c0 == plan.own_sample(v, 0)) continue;
-        for (int s = c0; s < count; s += k) {
+      {
+        // The borrowed samples in sample order (the stage's order of rays), each weighed by
+        // the cosine at its cell's centre. The stage sums them by subsets (the same terms).
+        for (int s = 0; s < count; ++s) {
+          if (s % k == plan.own_sample(v, 0)) continue;
           double weight;
-          const Vec3 d = sampler.direction(s, weight);
-          const double c = dot(d, normal);
-          const double weighted = weight * current.intensity * c;
+          const double c = dot(cone.centre(s, weight), normal);
           const std::uint64_t bit = std::uint64_t{1} << s;
           int seen = 0, shone = 0;
           for (std::uint32_t u : mesh.vertex_neighbours(v)) {
@@ -398,12 +398,18 @@ Replay replay_current_shared(const SurfaceMesh& mesh, const RayScene& scene, con
             shone += (open[u] & bit) != 0;
           }
           if (c <= 0) {
-            field[v] += weighted;
+            field[v] += weight * current.intensity * c;
           } else if (seen > 0) {
-            field[v] += weighted * shone / seen;
+            field[v] += weight * current.intensity * c * (static_cast<double>(shone) / seen);
           } else {
+            const Vec3 d = sampler.direction(s, weight);  // v's own sample
+            const double own_c = dot(d, normal);
+            if (own_c <= 0) {
+              field[v] += weight * current.intensity * own_c;
+              continue;
+            }
             fill.push(mesh.position(v) + normal * eps, d, far);
-            fill_of.emplace_back(static_cast<std::uint32_t>(v), weighted);
+            fill_of.emplace_back(static_cast<std::uint32_t>(v), weight * current.intensity * own_c);
           }
         }
       }

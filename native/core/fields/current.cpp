@@ -210,15 +210,43 @@ std::vector<float> compute_current(const SurfaceMesh& mesh, const RayScene& scen
         if (g.m > 0) trace(g, record);
       },
       group_chunks);
-  // Second pass: the other classes, class by class, each sample's visibility the mean of the
-  // ring's traced ones, else a ray of the vertex's own (traced with the group's).
+  // Second pass: the other classes, each sample's visibility the mean of the ring's traced ones,
+  // weighted by the cosine at its cell's centre C_s (the ring's rays sample the cell at their
+  // own jitters, so v's own jittered directions would add nothing but their cost, a third of
+  // the stage), else a ray of v's own (traced with the group's).
+  Vec3 centres[kMaxSharedSamples];
+  double centre_terms[kMaxSharedSamples];  // weight times intensity
+  for (int s = 0; s < count; ++s) {
+    double weight;
+    centres[s] = cone.centre(s, weight);
+    centre_terms[s] = weight * intensity;
+  }
+  // A borrowed sample that the ring saw lit, or that faces away (still water), adds its term
+  // times the cosine, w_s I (C_s . N): a set of them adds (sum w_s I C_s) . N. The sums over
+  // every subset of each four samples, so that any set costs one lookup per four samples.
+  const int nibbles = (count + 3) / 4;
+  Vec3 subset_sums[kMaxSharedSamples / 4][16];
+  for (int q = 0; q < nibbles; ++q)
+    for (int m = 0; m < 16; ++m) {
+      Vec3 sum{0, 0, 0};
+      for (int b = 0; b < 4; ++b)
+        if ((m >> b & 1) != 0 && 4 * q + b < count) sum = sum + centres[4 * q + b] * centre_terms[4 * q + b];
+      subset_sums[q][m] = sum;
+    }
+  const auto weighted_sum = [&](std::uint64_t set) {
+    Vec3 sum{0, 0, 0};
+    for (int q = 0; q < nibbles; ++q) sum = sum + subset_sums[q][(set >> (4 * q)) & 15];
+    return sum;
+  };
+  // The samples [0, count) of class c of k, for each k a plan can give (1 to 4).
+  const std::uint64_t all_samples = count == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << count) - 1;
+  std::uint64_t class_bits[5][4] = {};
+  for (int k = 1; k <= 4; ++k)
+    for (int s = 0; s < count; ++s) class_bits[k][s % k] |= std::uint64_t{1} << s;
   parallel_ranges_reporting(
       groups, progress.tail(0.5),
       [&](std::size_t begin, std::size_t end) {
         GroupRays g;
-        Vec3 directions[kSampleBatch];
-        double weights[kSampleBatch];
-        std::uint8_t seen[kMaxSharedSamples], lit[kMaxSharedSamples];
         // Per vertex of the group: its sum over its own and borrowed samples, and apart from it (so that
         // the order of the sum does not depend on when a block is traced) its rays of this pass.
         double field[kGroup], filled[kGroup];
@@ -235,46 +263,60 @@ std::vector<float> compute_current(const SurfaceMesh& mesh, const RayScene& scen
           if (length_squared(normal) > 0 && dot(axis, normal) <= -sin_max) f = intensity * dot(axis, normal) * mean_cos;
           if (!faces_away(normal)) {
             const OwnSamples& mine_so_far = own_samples[v];
-            f = mine_so_far.still + mine_so_far.lit;
-            // How many of the ring traced each sample v did not, and how many of those saw the current.
-            std::fill(seen, seen + count, 0);
-            std::fill(lit, lit + count, 0);
-            for (std::uint32_t u : mesh.vertex_neighbours(v)) {
+            const int k = plan.factor[v];
+            const std::uint64_t borrowed = all_samples & ~class_bits[k][plan.own_sample(v, 0)];
+            // Which samples some of the ring saw lit, and which some saw shadowed.
+            const auto ring = mesh.vertex_neighbours(v);
+            std::uint64_t lit_any = 0, dark_any = 0;
+            for (std::uint32_t u : ring) {
               const OwnSamples& theirs = own_samples[u];
-              for (std::uint64_t bits = theirs.traced & ~mine_so_far.traced; bits != 0; bits &= bits - 1) {
+              lit_any |= theirs.open;
+              dark_any |= theirs.traced & ~theirs.open;
+            }
+            // Which samples face the surface at their cell's centre: all where the whole disk
+            // is in front of it, else by the sign of each cosine.
+            std::uint64_t facing = all_samples;
+            if (!(dot(axis, normal) > sin_max)) {
+              facing = 0;
+              for (int s = 0; s < count; ++s)
+                facing |= static_cast<std::uint64_t>(dot(centres[s], normal) > 0) << s;
+            }
+            // Borrowed samples facing the surface that no one in the ring traced are v's own
+            // jittered rays, as without sharing; where the ring disagrees, S is the ring's mean;
+            // the rest have S = 1 (lit for all that traced it, or still water) or S = 0.
+            const std::uint64_t own_rays = facing & borrowed & ~(lit_any | dark_any);
+            const std::uint64_t split = facing & borrowed & lit_any & dark_any;
+            const std::uint64_t whole = borrowed & ~own_rays & ~split & (~facing | lit_any);
+            double sum = mine_so_far.still + mine_so_far.lit + dot(weighted_sum(whole), normal);
+            for (std::uint64_t bits = split; bits != 0; bits &= bits - 1) {
+              const int s = std::countr_zero(bits);
+              int seen = 0, shone = 0;
+              for (std::uint32_t u : ring) {
+                seen += static_cast<int>((own_samples[u].traced >> s) & 1);
+                shone += static_cast<int>((own_samples[u].open >> s) & 1);
+              }
+              sum += centre_terms[s] * dot(centres[s], normal) * (static_cast<double>(shone) / seen);
+            }
+            if (own_rays != 0) {
+              const ConeSampler::Vertex sampler = cone.at(v);
+              const Vec3 origin = mesh.position(v) + normal * eps;
+              for (std::uint64_t bits = own_rays; bits != 0; bits &= bits - 1) {
                 const int s = std::countr_zero(bits);
-                ++seen[s];
-                lit[s] += static_cast<std::uint8_t>((theirs.open >> s) & 1);
-              }
-            }
-            const ConeSampler::Vertex sampler = cone.at(v);
-            const Vec3 origin = mesh.position(v) + normal * eps;
-            const int k = plan.factor[v], mine = plan.own_sample(v, 0);
-            for (int c0 = 0; c0 < k; ++c0) {
-              if (c0 == mine) continue;
-              const int in_class = RaySharing::class_size(c0, k, count);
-              for (int first = 0; first < in_class; first += kSampleBatch) {
-                const int batch = std::min(kSampleBatch, in_class - first);
-                const int s0 = c0 + first * k;
-                sampler.directions(s0, batch, directions, weights, k);
-                for (int j = 0; j < batch; ++j) {
-                  const int s = s0 + j * k;
-                  const double c = dot(directions[j], normal);
-                  const double weighted = weights[j] * intensity * c;
-                  if (c <= 0) {
-                    f += weighted;  // S = 1 facing away: still water, no ray
-                  } else if (seen[s] > 0) {
-                    f += weighted * lit[s] / seen[s];
-                  } else {
-                    g.origins[g.m] = origin;
-                    g.directions[g.m] = directions[j];
-                    g.slot[g.m] = static_cast<int>(i);
-                    g.weighted[g.m] = weighted;
-                    if (++g.m == kBlock) trace(g, add);
-                  }
+                double weight;
+                const Vec3 d = sampler.direction(s, weight);
+                const double own_c = dot(d, normal);
+                if (own_c <= 0) {
+                  sum += weight * intensity * own_c;
+                  continue;
                 }
+                g.origins[g.m] = origin;
+                g.directions[g.m] = d;
+                g.slot[g.m] = static_cast<int>(i);
+                g.weighted[g.m] = weight * intensity * own_c;
+                if (++g.m == kBlock) trace(g, add);
               }
             }
+            f = sum;
           }
           if ((i + 1) % kGroup == 0 || i + 1 == stop) {
             if (g.m > 0) trace(g, add);

@@ -163,6 +163,15 @@ ConeSampler::Vertex ConeSampler::at(std::size_t vertex) const {
 
 void ConeSampler::polar(std::uint64_t state, int i, double& cos_theta, double& turns,
                         double& weight) const {
+  // Both jitters from one 64-bit draw: 32 bits each is ample inside a grid cell.
+  const std::uint64_t bits = nth_bits(state, 1 + static_cast<std::uint64_t>(i));
+  constexpr double k2pow32 = 1.0 / 4294967296.0;
+  polar_at(i, static_cast<double>(bits >> 32) * k2pow32,
+           static_cast<double>(bits & 0xffffffffull) * k2pow32, cos_theta, turns, weight);
+}
+
+void ConeSampler::polar_at(int i, double u, double v, double& cos_theta, double& turns,
+                           double& weight) const {
   const bool long_row = i < long_cells_;
   const int cols = long_row ? long_row_ : short_row_;
   const int j = long_row ? i : i - long_cells_;
@@ -171,14 +180,17 @@ void ConeSampler::polar(std::uint64_t state, int i, double& cos_theta, double& t
   const int row_in = static_cast<int>((j + 0.5) * inv_cols);
   const int row = (long_row ? 0 : extra_rows_) + row_in, col = j - row_in * cols;
   weight = inv_rows_ * inv_cols;
-  // Both jitters from one 64-bit draw: 32 bits each is ample inside a grid cell.
-  const std::uint64_t bits = nth_bits(state, 1 + static_cast<std::uint64_t>(i));
-  constexpr double k2pow32 = 1.0 / 4294967296.0;
-  const double u1 = (row + static_cast<double>(bits >> 32) * k2pow32) * inv_rows_;
-  turns = (col + static_cast<double>(bits & 0xffffffffull) * k2pow32) * inv_cols;
+  const double u1 = (row + u) * inv_rows_;
+  turns = (col + v) * inv_cols;
   // Uniform in solid angle over the disk, cos(theta) = (1 - u1) + u1 cos(theta_max) (seed 000
   // sect. 4.1), written so that a disk of zero spread gives exactly the axis.
   cos_theta = 1.0 - u1 * (1.0 - cos_max_);
+}
+
+Vec3 ConeSampler::centre(int i, double& weight) const {
+  double cos_theta, turns;
+  polar_at(i, 0.5, 0.5, cos_theta, turns, weight);
+  return from_frame(t_, b_, axis_, cos_theta, turns);
 }
 
 Vec3 ConeSampler::direction(std::uint64_t state, int i, double& weight) const {

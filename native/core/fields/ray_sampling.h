@@ -76,11 +76,16 @@ class ConeSampler {
     std::uint64_t state_;  // of corrode::Random(seed, kCurrentStream, vertex)
   };
   Vertex at(std::size_t vertex) const;
+  // The centre of sample i's cell, the same for every vertex (no jitter), and its weight: where
+  // the shared rays (ray_sharing.h) weigh a sample the vertex borrows from its ring.
+  Vec3 centre(int i, double& weight) const;
 
  private:
   Vec3 direction(std::uint64_t state, int i, double& weight) const;
   // Sample i's cos(theta) about the axis and azimuth in turns, and its weight.
   void polar(std::uint64_t state, int i, double& cos_theta, double& turns, double& weight) const;
+  // The same at jitters (u, v) in [0, 1) of the cell's rows and columns.
+  void polar_at(int i, double u, double v, double& cos_theta, double& turns, double& weight) const;
   void directions(std::uint64_t state, int first, int n, Vec3* out, double* weight, int stride) const;
 
   Vec3 axis_, t_, b_;

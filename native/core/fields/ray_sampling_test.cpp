@@ -60,6 +60,38 @@ TEST(RaySampling, ConeStaysInsideItsHalfAngleAndWeightsSumToOne) {
   }
 }
 
+TEST(RaySampling, ConeCentresAreWhereTheirCellsJitteredSamplesAverage) {
+  // cos(theta) is linear in the row jitter and the azimuth in the column jitter, so over many
+  // vertices a cell's samples average to its centre's cos(theta), and (a cell being symmetric
+  // about its middle azimuth) their mean across the axis points at the centre's azimuth.
+  const Vec3 axis = normalized(Vec3{0.3, -1, 0.4});
+  const double cos_max = std::cos(20 * std::numbers::pi / 180);
+  const auto across = [&](const Vec3& d) { return d - axis * dot(d, axis); };
+  for (int count : {1, 7, 16}) {
+    const ConeSampler cone(axis, cos_max, count, 3);
+    for (int i = 0; i < count; ++i) {
+      double centre_weight;
+      const Vec3 centre = cone.centre(i, centre_weight);
+      EXPECT_NEAR(length(centre), 1.0, 1e-8);
+      EXPECT_GE(dot(centre, axis), cos_max);
+      Vec3 across_sum{0, 0, 0};
+      double cos_sum = 0;
+      constexpr int kVertices = 4000;
+      for (int v = 0; v < kVertices; ++v) {
+        double weight;
+        const Vec3 d = cone.at(static_cast<std::size_t>(v)).direction(i, weight);
+        EXPECT_EQ(weight, centre_weight);
+        across_sum = across_sum + across(d);
+        cos_sum += dot(d, axis);
+      }
+      EXPECT_NEAR(cos_sum / kVertices, dot(centre, axis), 0.02 * (1.0 - cos_max)) << count << " samples, " << i;
+      if (count > 1) {  // one cell is the whole turn: no azimuth to point at
+        EXPECT_GT(dot(normalized(across_sum), normalized(across(centre))), std::cos(0.03)) << count << " samples, " << i;
+      }
+    }
+  }
+}
+
 TEST(RaySampling, ConeOfZeroSpreadIsItsAxis) {
   const Vec3 axis = normalized(Vec3{1, 1, 1});
   double w;

@@ -11,8 +11,9 @@
 //   |x-p|^2 / (2 (x-p).N) whoever traced it, so v takes the minimum over its own hits and its
 //   ring's: every bound is exact, only the directions sampled differ;
 // - currents: the visibility S(D_i) of sample i is the mean of the ring's traced visibilities of
-//   that sample (their directions differ by the per-vertex jitter only), weighted by v's own
-//   D_i . N. A shadow edge is blurred by at most one ring, the mesh's own resolution.
+//   that sample (their directions differ by the per-vertex jitter only), weighted by D_i . N at
+//   the centre of the sample's cell: the ring's rays already spread over the cell. A shadow edge
+//   is blurred by at most one ring, the mesh's own resolution.
 // A sample no vertex of the ring traced is traced by v itself, so nothing goes unsampled.
 #pragma once
 

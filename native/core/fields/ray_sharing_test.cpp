@@ -150,6 +150,31 @@ TEST(RaySharing, SharedCurrentKeepsTheShadowAndItsMean) {
   EXPECT_LT(mean_abs_difference(shared, all), mean_abs_difference(all, other_seed) + 1e-6);
 }
 
+TEST(RaySharing, SharedCurrentAtAPoleOfHundredsOfNeighboursStaysAMean) {
+  // The poles of a fine UV sphere have 1200 neighbours, 300 of each class, and a screen above
+  // its top half with its edge over the pole puts the pole on the shadow edge of its samples:
+  // the ring's mean of each sample's visibility must count all 300 (it once counted in bytes).
+  const SurfaceMesh sphere = shapes::ellipsoid(0.5, 0.5, 0.5, 30, 1200);
+  const SurfaceMesh screen = shapes::translated(shapes::box(1.0, 2.0, 0.02, 2), {-0.5, 0, 1.0});
+  const RayScene scene(sphere, {screen});
+  const RaySharing plan = plan_for(sphere, 1.0);
+  std::size_t pole = 0;
+  for (std::size_t v = 1; v < sphere.vertex_count(); ++v)
+    if (sphere.position(v).z > sphere.position(pole).z) pole = v;
+  ASSERT_GE(sphere.vertex_neighbours(pole).size(), 1200u);
+  ASSERT_EQ(plan.factor[pole], 4);
+  const Current c{{0, 0, -1}, 1.0, 20.0};
+  const std::vector<float> shared = current(sphere, scene, c, &plan);
+  double all = 0;  // the unshared pole's value, averaged over seeds
+  constexpr int kSeeds = 4;
+  for (int seed = 1; seed <= kSeeds; ++seed) all += current(sphere, scene, c, nullptr, seed)[pole];
+  all /= kSeeds;
+  EXPECT_GT(all, 0.3);  // about half the disk reaches the pole
+  EXPECT_LT(all, 0.7);
+  // Within 0.035 here; counting in bytes gave 0.68.
+  EXPECT_NEAR(shared[pole], all, 0.08);
+}
+
 TEST(RaySharing, SharedFieldsAreTheSameOnOneAndTwoThreads) {
   const SurfaceMesh torus = shapes::torus(1.0, 0.35, 400, 160);
   const SurfaceMesh sphere = shapes::icosphere(0.5, 3);
