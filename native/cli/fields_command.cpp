@@ -6,6 +6,7 @@
 #include <chrono>
 #include <limits>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -30,7 +31,7 @@ double seconds_since(Clock::time_point start) {
 
 Json vector_json(const Vec3& v) { return Json::array({v.x, v.y, v.z}); }
 
-Json stats_json(const std::vector<float>& values) {
+Json stats_json(std::span<const float> values) {
   double lo = std::numeric_limits<double>::infinity(), hi = -lo, sum = 0;
   for (const float x : values) {
     lo = std::min(lo, static_cast<double>(x));
@@ -88,7 +89,7 @@ void run_fields(const FieldsCommand& command, std::ostream* log) {
   const double compute_seconds = seconds_since(compute_start);
 
   // Property names of the data contract (ARCHITECTURE.md, "Fields").
-  std::vector<std::pair<std::string, const std::vector<float>*>> columns = {
+  std::vector<std::pair<std::string, const VertexRow*>> columns = {
       {"curvature_max", &fields.curvature_max},
       {"curvature_gaussian", &fields.curvature_gaussian},
       {"curvature_mean", &fields.curvature_mean},

@@ -65,8 +65,8 @@ py::dict compute_fields(const py::array& vertices, const py::array& triangles, s
   return out;
 }
 
-std::vector<float> float_vector(const py::array_t<float, py::array::c_style | py::array::forcecast>& a,
-                                const char* name, py::ssize_t n) {
+VertexRow float_vector(const py::array_t<float, py::array::c_style | py::array::forcecast>& a,
+                       const char* name, py::ssize_t n) {
   if (a.ndim() != 1 || a.shape(0) != n) throw InvalidInput(std::string("field '") + name + "' has the wrong shape");
   return {a.data(), a.data() + n};
 }

@@ -153,8 +153,7 @@ FieldSettings bench_settings(bool share_rays) {
   return s;
 }
 
-std::size_t count_mismatches(const std::vector<float>& a, const std::vector<float>& b,
-                             float tolerance) {
+std::size_t count_mismatches(std::span<const float> a, std::span<const float> b, float tolerance) {
   std::size_t n = 0;
   for (std::size_t i = 0; i < a.size(); ++i)
     if (!(std::abs(a[i] - b[i]) <= tolerance)) ++n;
@@ -223,8 +222,8 @@ std::vector<Row> run_case(const Case& c, const std::set<std::string>& stages, bo
   }
   double ray_count = 0;
   // The stages' visiting order, for the replays (the stages compute their own, timed).
-  const std::vector<std::uint32_t> order =
-      want("accessibility") || want("currents") ? spatial_order(mesh) : std::vector<std::uint32_t>{};
+  const LargeVector<std::uint32_t> order =
+      want("accessibility") || want("currents") ? spatial_order(mesh) : LargeVector<std::uint32_t>{};
   // And the rays the stages share on dense meshes (core/fields/ray_sharing.h), for the replays.
   const RaySharing sharing =
       order.empty() || !share_rays ? RaySharing{} : plan_ray_sharing(mesh, order, max_radius);
@@ -234,11 +233,11 @@ std::vector<Row> run_case(const Case& c, const std::set<std::string>& stages, bo
   };
   if (want("accessibility")) {
     Row r = row("accessibility");
-    std::vector<float> field;
+    VertexRow field;
     // As compute_environment_fields runs it: the visiting order and the sharing plan made in
     // the stage (the fields make them once for every ray stage).
     auto stage = [&] {
-      const std::vector<std::uint32_t> visit = spatial_order(mesh);
+      const LargeVector<std::uint32_t> visit = spatial_order(mesh);
       const RaySharing plan = stage_plan(visit);
       field = compute_accessibility(mesh, *scene, max_radius, settings.accessibility_rays,
                                     settings.seed, span("accessibility"), visit,
@@ -273,10 +272,10 @@ std::vector<Row> run_case(const Case& c, const std::set<std::string>& stages, bo
   if (want("currents")) {
     Row r = row("currents (3)");
     const std::size_t k_count = settings.currents.size();
-    std::vector<std::vector<float>> fields(k_count);
+    std::vector<VertexRow> fields(k_count);
     // The visiting order computed once for the three, as compute_environment_fields does.
     auto stage = [&] {
-      const std::vector<std::uint32_t> visit = spatial_order(mesh);
+      const LargeVector<std::uint32_t> visit = spatial_order(mesh);
       const RaySharing plan = stage_plan(visit);
       for (std::size_t k = 0; k < k_count; ++k)
         fields[k] = compute_current(mesh, *scene, settings.currents[k], settings.current_samples,

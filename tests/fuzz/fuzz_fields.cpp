@@ -15,8 +15,8 @@ using corrode::fuzz::require_finite;
 
 void check(const SurfaceMesh& mesh, const FieldSettings& settings, const EnvironmentFields& f) {
   const std::size_t n = mesh.vertex_count();
-  const std::vector<float>* rows[] = {&f.curvature_max, &f.curvature_gaussian, &f.curvature_mean,
-                                      &f.accessibility, &f.orientation,        &f.salt};
+  const VertexRow* rows[] = {&f.curvature_max, &f.curvature_gaussian, &f.curvature_mean,
+                             &f.accessibility, &f.orientation,        &f.salt};
   const char* names[] = {"curvature_max", "curvature_gaussian", "curvature_mean", "accessibility", "orientation", "salt"};
   for (std::size_t r = 0; r < std::size(rows); ++r) {
     if (rows[r]->size() != n) std::abort();

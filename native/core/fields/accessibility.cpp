@@ -119,7 +119,7 @@ double sphere_bound_through(const Vec3& p, const Vec3& n, const Vec3& x) {
   return along > 0 ? length_squared(q) / (2.0 * along) : std::numeric_limits<double>::infinity();
 }
 
-std::vector<float> compute_accessibility(const SurfaceMesh& mesh, const RayScene& scene,
+VertexRow compute_accessibility(const SurfaceMesh& mesh, const RayScene& scene,
                                          double max_radius, int rays, std::uint64_t seed,
                                          Progress::Span progress,
                                          std::span<const std::uint32_t> visit_order_given,
@@ -132,9 +132,9 @@ std::vector<float> compute_accessibility(const SurfaceMesh& mesh, const RayScene
   if (sharing && sharing->factor.size() != mesh.vertex_count())
     throw InvalidInput("accessibility: the ray sharing plan is for another mesh");
 
-  std::vector<std::uint32_t> order_storage;
+  LargeVector<std::uint32_t> order_storage;
   const std::span<const std::uint32_t> order = visit_order(mesh, visit_order_given, order_storage);
-  std::vector<float> result(mesh.vertex_count(), 0.0f);
+  VertexRow result(mesh.vertex_count(), 0.0f);
   const double eps = ray_epsilon(mesh);
   const float tnear = static_cast<float>(eps);
   // Few chunks: each ends in a join where threads wait for the slowest's last vertices, which

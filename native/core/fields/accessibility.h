@@ -8,6 +8,7 @@
 
 #include "core/fields/ray_sharing.h"
 #include "core/mesh/surface_mesh.h"
+#include "core/mesh/vertex_row.h"
 #include "core/rays/ray_scene.h"
 #include "core/util/progress.h"
 
@@ -22,7 +23,7 @@ namespace corrode {
 // the result does not depend on it. With a sharing plan (ray_sharing.h, made for this mesh),
 // vertices of dense regions trace a class of their samples and take their ring's hits for the
 // rest; without one, or with more than kMaxSharedSamples rays, every vertex traces them all.
-std::vector<float> compute_accessibility(const SurfaceMesh& mesh, const RayScene& scene,
+VertexRow compute_accessibility(const SurfaceMesh& mesh, const RayScene& scene,
                                          double max_radius, int rays, std::uint64_t seed,
                                          Progress::Span progress,
                                          std::span<const std::uint32_t> visit_order = {},

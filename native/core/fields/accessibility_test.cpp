@@ -15,7 +15,7 @@
 namespace corrode {
 namespace {
 
-std::vector<float> accessibility(const SurfaceMesh& mesh, const std::vector<SurfaceMesh>& occluders,
+VertexRow accessibility(const SurfaceMesh& mesh, const std::vector<SurfaceMesh>& occluders,
                                  double max_radius, int rays = 32, std::uint64_t seed = 1) {
   const RayScene scene(mesh, occluders);
   Progress progress;
@@ -25,7 +25,7 @@ std::vector<float> accessibility(const SurfaceMesh& mesh, const std::vector<Surf
 
 TEST(Accessibility, OpenPlaneReachesTheCap) {
   const SurfaceMesh plane = shapes::plane(1.0, 16);
-  const std::vector<float> a = accessibility(plane, {}, 0.3);
+  const VertexRow a = accessibility(plane, {}, 0.3);
   for (std::size_t v = 0; v < plane.vertex_count(); ++v) EXPECT_EQ(a[v], 0.3f) << "vertex " << v;
 }
 
@@ -37,13 +37,13 @@ TEST(Accessibility, FarFromTheOriginATiltedPlateStillReachesTheCap) {
   for (Vec3& p : positions)
     p = Vec3{p.x, p.y * std::cos(tilt), p.y * std::sin(tilt)} + Vec3{3000, -2000, 1500};
   const SurfaceMesh plate(std::move(positions), shapes::plane(10.0, 20).triangles());
-  const std::vector<float> a = accessibility(plate, {}, 2.0, 256);
+  const VertexRow a = accessibility(plate, {}, 2.0, 256);
   for (std::size_t v = 0; v < plate.vertex_count(); ++v) EXPECT_EQ(a[v], 2.0f) << "vertex " << v;
 }
 
 TEST(Accessibility, SphereSeenFromOutsideReachesTheCap) {
   const SurfaceMesh sphere = shapes::icosphere(1.0, 3);
-  const std::vector<float> a = accessibility(sphere, {}, 0.5);
+  const VertexRow a = accessibility(sphere, {}, 0.5);
   for (std::size_t v = 0; v < sphere.vertex_count(); ++v) EXPECT_EQ(a[v], 0.5f) << "vertex " << v;
 }
 
@@ -51,7 +51,7 @@ TEST(Accessibility, SlotFloorIsBoundedByHalfTheWidth) {
   // The largest sphere on the floor of a slot of width w touches both walls: radius w / 2.
   const double w = 0.1, depth = 0.2, length = 1.0, cap = 0.2;
   const SurfaceMesh block = shapes::slotted_block(w, depth, length, 0.0125);
-  const std::vector<float> a = accessibility(block, {}, cap);
+  const VertexRow a = accessibility(block, {}, cap);
   int centre = 0, flange = 0;
   for (std::size_t v = 0; v < block.vertex_count(); ++v) {
     const Vec3& p = block.position(v);
@@ -76,7 +76,7 @@ TEST(Accessibility, SmoothConcaveRegionReadsItsRadiusWithoutSpeckle) {
   // crease, which must not read as a sphere of radius ~0.
   const double R = 1.0, r = 0.3;
   const SurfaceMesh torus = shapes::torus(R, r, 48, 24);
-  const std::vector<float> a = accessibility(torus, {}, 2.0, 64);
+  const VertexRow a = accessibility(torus, {}, 2.0, 64);
   std::size_t checked = 0;
   for (std::size_t v = 0; v < torus.vertex_count(); ++v) {
     const Vec3& p = torus.position(v);
@@ -94,7 +94,7 @@ TEST(Accessibility, InsideCornerOfABoxSeenFromWithinIsNearlyZero) {
   std::vector<Triangle> inward = box.triangles();
   for (Triangle& t : inward) std::swap(t[1], t[2]);
   const SurfaceMesh room(box.positions(), inward);
-  const std::vector<float> a = accessibility(room, {}, 2.0, 64);
+  const VertexRow a = accessibility(room, {}, 2.0, 64);
   const double cell = 1.0 / 8;
   std::size_t creases = 0, mid_wall = 0;
   for (std::size_t v = 0; v < room.vertex_count(); ++v) {
@@ -122,7 +122,7 @@ TEST(Accessibility, OccluderAboveAPlaneBoundsItToHalfTheGap) {
   // Under a parallel plane at height h the tangent sphere touches it: radius h / 2.
   const double h = 0.1;
   const SurfaceMesh plane = shapes::plane(1.0, 10);
-  const std::vector<float> a =
+  const VertexRow a =
       accessibility(plane, {shapes::translated(shapes::plane(6.0, 6), {0, 0, h})}, 1.0);
   for (std::size_t v = 0; v < plane.vertex_count(); ++v) {
     EXPECT_GE(a[v], 0.5 * h * 0.999) << "vertex " << v;
@@ -132,7 +132,7 @@ TEST(Accessibility, OccluderAboveAPlaneBoundsItToHalfTheGap) {
 
 TEST(Accessibility, IsolatedVertexGetsZero) {
   SurfaceMesh mesh({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {5, 5, 5}}, {{0, 1, 2}});
-  const std::vector<float> a = accessibility(mesh, {}, 0.5);
+  const VertexRow a = accessibility(mesh, {}, 0.5);
   EXPECT_EQ(a[0], 0.5f);
   EXPECT_EQ(a[3], 0.0f);
 }
@@ -140,7 +140,7 @@ TEST(Accessibility, IsolatedVertexGetsZero) {
 TEST(Accessibility, DeterministicAcrossRunsAndThreadCounts) {
   const SurfaceMesh torus = shapes::torus(1.0, 0.35, 64, 24);
   const std::vector<SurfaceMesh> occluders = {shapes::icosphere(0.5, 2)};
-  std::vector<float> one, two;
+  VertexRow one, two;
   {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
     one = accessibility(torus, occluders, 0.6, 24, 42);
@@ -149,7 +149,7 @@ TEST(Accessibility, DeterministicAcrossRunsAndThreadCounts) {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
     two = accessibility(torus, occluders, 0.6, 24, 42);
   }
-  const std::vector<float> again = accessibility(torus, occluders, 0.6, 24, 42);
+  const VertexRow again = accessibility(torus, occluders, 0.6, 24, 42);
   ASSERT_EQ(one.size(), two.size());
   EXPECT_EQ(one, two);
   EXPECT_EQ(one, again);
@@ -172,7 +172,7 @@ TEST(Accessibility, DoesNotDependOnTheVisitingOrder) {
   std::vector<std::uint32_t> index_order(torus.vertex_count()), reversed;
   std::iota(index_order.begin(), index_order.end(), 0u);
   reversed.assign(index_order.rbegin(), index_order.rend());
-  const std::vector<float> spatial = run({});
+  const VertexRow spatial = run({});
   EXPECT_EQ(spatial, run(index_order));
   EXPECT_EQ(spatial, run(reversed));
   EXPECT_EQ(spatial, accessibility(torus, occluders, 0.6, 24, 42));

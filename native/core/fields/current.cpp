@@ -29,7 +29,7 @@ bool finite(const Vec3& v) {
 
 }  // namespace
 
-std::vector<float> compute_current(const SurfaceMesh& mesh, const RayScene& scene,
+VertexRow compute_current(const SurfaceMesh& mesh, const RayScene& scene,
                                    const Current& current, int samples, std::uint64_t seed,
                                    Progress::Span progress,
                                    std::span<const std::uint32_t> visit_order_given,
@@ -60,10 +60,10 @@ std::vector<float> compute_current(const SurfaceMesh& mesh, const RayScene& scen
   const double eps = ray_epsilon(mesh);
   const float tnear = static_cast<float>(eps);
 
-  std::vector<std::uint32_t> order_storage;
+  LargeVector<std::uint32_t> order_storage;
   const std::span<const std::uint32_t> order = visit_order(mesh, visit_order_given, order_storage);
   const ConeSampler cone(axis, cos_max, count, seed);
-  std::vector<float> result(mesh.vertex_count(), 0.0f);
+  VertexRow result(mesh.vertex_count(), 0.0f);
   // Few chunks: each ends in a join where threads wait for the slowest's last vertices, which
   // at 1k vertices per chunk cost a tenth of the stage on 10k-100k triangle meshes.
   const std::size_t chunks = progress_chunks(mesh.vertex_count(), kRayVerticesPerChunk);
@@ -159,7 +159,7 @@ std::vector<float> compute_current(const SurfaceMesh& mesh, const RayScene& scen
   // count at once (still water), the others are traced; it keeps which it traced, which saw the
   // current, and the two sums of its own samples' terms (each in sample order).
   // One block, untouched until the first pass writes each vertex's entry on the thread that
-  // traces it (on huge pages from 4 MiB: fresh pages cost more than the work on a virtual machine).
+  // traces it (on huge pages: fresh 4 KiB pages cost more than the work on a virtual machine).
   struct OwnSamples {
     std::uint64_t traced, open;  // bit s: sample s traced, and seeing the current
     double still, lit;           // sums of the terms of own samples facing away, and traced and lit

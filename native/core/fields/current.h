@@ -10,6 +10,7 @@
 #include "core/fields/environment_fields.h"
 #include "core/fields/ray_sharing.h"
 #include "core/mesh/surface_mesh.h"
+#include "core/mesh/vertex_row.h"
 #include "core/rays/ray_scene.h"
 #include "core/util/progress.h"
 
@@ -21,7 +22,7 @@ namespace corrode {
 // not depend on it. With a sharing plan (ray_sharing.h, made for this mesh), vertices of dense
 // regions trace a class of the samples and take the rest's visibility from their ring; without
 // one, or with more than kMaxSharedSamples samples, every vertex traces them all.
-std::vector<float> compute_current(const SurfaceMesh& mesh, const RayScene& scene,
+VertexRow compute_current(const SurfaceMesh& mesh, const RayScene& scene,
                                    const Current& current, int samples, std::uint64_t seed,
                                    Progress::Span progress,
                                    std::span<const std::uint32_t> visit_order = {},

@@ -17,7 +17,7 @@ namespace {
 
 constexpr double kDegree = std::numbers::pi / 180.0;
 
-std::vector<float> current_field(const SurfaceMesh& mesh, const std::vector<SurfaceMesh>& occluders,
+VertexRow current_field(const SurfaceMesh& mesh, const std::vector<SurfaceMesh>& occluders,
                                  const Current& current, int samples = 16, std::uint64_t seed = 3) {
   const RayScene scene(mesh, occluders);
   Progress progress;
@@ -34,11 +34,11 @@ TEST(Current, PlaneFacingTheCurrentGetsIntensityTimesCosine) {
   // Water flowing down at 30 degrees from the vertical onto a plane facing +Z.
   const double a = 30 * kDegree, intensity = 2.0;
   const Vec3 flow{std::sin(a), 0, -std::cos(a)};
-  const std::vector<float> point = current_field(plane, {}, {flow, intensity, 0.0});
+  const VertexRow point = current_field(plane, {}, {flow, intensity, 0.0});
   for (float f : point) EXPECT_FLOAT_EQ(f, static_cast<float>(intensity * std::cos(a)));
   // A disk of directions averages to the cosine towards its centre times the disk's mean
   // cosine: each vertex to within the noise of 16 jittered samples, their mean much closer.
-  const std::vector<float> disk = current_field(plane, {}, {flow, intensity, 15.0});
+  const VertexRow disk = current_field(plane, {}, {flow, intensity, 15.0});
   const double expected = intensity * std::cos(a) * cone_mean_cos(15.0);
   double sum = 0;
   for (float f : disk) {
@@ -50,9 +50,9 @@ TEST(Current, PlaneFacingTheCurrentGetsIntensityTimesCosine) {
 
 TEST(Current, PlaneFacingAwayIsStillWater) {
   const SurfaceMesh plane = shapes::plane(1.0, 8);
-  const std::vector<float> point = current_field(plane, {}, {{0, 0, 1}, 1.5, 0.0});
+  const VertexRow point = current_field(plane, {}, {{0, 0, 1}, 1.5, 0.0});
   for (float f : point) EXPECT_NEAR(f, -1.5, 1e-6);
-  const std::vector<float> disk = current_field(plane, {}, {{0, 0, 1}, 1.5, 20.0});
+  const VertexRow disk = current_field(plane, {}, {{0, 0, 1}, 1.5, 20.0});
   for (float f : disk) EXPECT_NEAR(f, -1.5 * cone_mean_cos(20.0), 0.01);
 }
 
@@ -68,7 +68,7 @@ TEST(Current, GrazingFlowDoesNotSelfShadowFarFromTheOrigin) {
   const Vec3 n{0, -std::sin(tilt), std::cos(tilt)};  // the plate's normal
   const Vec3 along{0.6, 0.8 * std::cos(tilt), 0.8 * std::sin(tilt)};  // in the plate
   const Vec3 flow = -(along * std::cos(a) + n * std::sin(a));  // from 2 degrees above it
-  const std::vector<float> f = current_field(plate, {}, {flow, 1.0, 0.0});
+  const VertexRow f = current_field(plate, {}, {flow, 1.0, 0.0});
   for (float x : f) EXPECT_NEAR(x, std::sin(a), 1e-5);
 }
 
@@ -76,8 +76,8 @@ TEST(Current, OccluderShadowsExactlyThePartBehindIt) {
   // A 0.6 m square at height 0.5 m over a 2 m plane, water falling straight down.
   const SurfaceMesh plane = shapes::plane(2.0, 40);
   const std::vector<SurfaceMesh> occluders = {shapes::translated(shapes::plane(0.6, 3), {0, 0, 0.5})};
-  const std::vector<float> point = current_field(plane, occluders, {{0, 0, -1}, 1.0, 0.0});
-  const std::vector<float> disk = current_field(plane, occluders, {{0, 0, -1}, 1.0, 5.0});
+  const VertexRow point = current_field(plane, occluders, {{0, 0, -1}, 1.0, 0.0});
+  const VertexRow disk = current_field(plane, occluders, {{0, 0, -1}, 1.0, 5.0});
   int shadowed = 0, lit = 0;
   for (std::size_t v = 0; v < plane.vertex_count(); ++v) {
     const Vec3& p = plane.position(v);
@@ -103,7 +103,7 @@ TEST(Current, OccluderShadowsExactlyThePartBehindIt) {
 TEST(Current, BoxBackFacesAreStillWater) {
   // Water flowing along +X hits the -X face and leaves the +X face in its lee.
   const SurfaceMesh box = shapes::box(1.0, 1.0, 1.0, 8);
-  const std::vector<float> f = current_field(box, {}, {{1, 0, 0}, 1.0, 15.0});
+  const VertexRow f = current_field(box, {}, {{1, 0, 0}, 1.0, 15.0});
   int front = 0, back = 0;
   for (std::size_t v = 0; v < box.vertex_count(); ++v) {
     const Vec3& p = box.position(v);
@@ -127,7 +127,7 @@ TEST(Current, SlotWallShadowsTheFloor) {
   const double w = 0.1, depth = 0.2;
   const SurfaceMesh block = shapes::slotted_block(w, depth, 1.0, 0.0125);
   const Vec3 flow = normalized(Vec3{1, 0, -1});
-  const std::vector<float> f = current_field(block, {}, {flow, 1.0, 0.0});
+  const VertexRow f = current_field(block, {}, {flow, 1.0, 0.0});
   int floor = 0, flange = 0;
   for (std::size_t v = 0; v < block.vertex_count(); ++v) {
     const Vec3& p = block.position(v);
@@ -150,7 +150,7 @@ TEST(Current, AnySampleCountIsUnbiased) {
   // the mean over many vertices (independent jitters) still converges to the disk's mean.
   const SurfaceMesh plane = shapes::plane(1.0, 30);
   for (int samples : {1, 2, 7, 10, 16, 30}) {
-    const std::vector<float> f = current_field(plane, {}, {{0, 0, -1}, 1.0, 30.0}, samples);
+    const VertexRow f = current_field(plane, {}, {{0, 0, -1}, 1.0, 30.0}, samples);
     double sum = 0;
     for (float x : f) {
       EXPECT_GE(x, std::cos(30 * kDegree) - 1e-6);
@@ -166,7 +166,7 @@ TEST(Current, DeterministicAcrossRunsAndThreadCounts) {
   const SurfaceMesh torus = shapes::torus(1.0, 0.35, 64, 24);
   const std::vector<SurfaceMesh> occluders = {shapes::translated(shapes::icosphere(0.4, 2), {-1.5, 0, 0})};
   const Current current{{1, 0.2, -0.3}, 1.0, 20.0};
-  std::vector<float> one, two;
+  VertexRow one, two;
   {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
     one = current_field(torus, occluders, current, 16, 9);
@@ -193,7 +193,7 @@ TEST(Current, DoesNotDependOnTheVisitingOrder) {
   std::vector<std::uint32_t> index_order(torus.vertex_count()), reversed;
   std::iota(index_order.begin(), index_order.end(), 0u);
   reversed.assign(index_order.rbegin(), index_order.rend());
-  const std::vector<float> spatial = run({});
+  const VertexRow spatial = run({});
   EXPECT_EQ(spatial, run(index_order));
   EXPECT_EQ(spatial, run(reversed));
   EXPECT_THROW(run(std::span<const std::uint32_t>(index_order).first(3)), InvalidInput);

@@ -11,9 +11,8 @@
 
 namespace corrode {
 
-// Per vertex, in one block (four arrays of a 1M-triangle mesh are 4 MB each, just under the
-// 4 MiB from which a LargeVector takes huge pages, but together they are well over: on a virtual
-// machine their 4 KiB page faults took longer than the arithmetic). The block is filled in parallel, never zero-filled first.
+// Per vertex, in one block of huge pages (LargeVector; on a virtual machine the 4 KiB page faults
+// of four separate arrays took longer than the arithmetic), filled in parallel, never zero-filled.
 struct Curvature {
   explicit Curvature(std::size_t vertices)
       : storage(4 * vertices),

@@ -70,9 +70,9 @@ void validate(const FieldSettings& s) {
 // Vertices per parallel task of the passes below (each vertex alone: the split changes no bit).
 constexpr std::size_t kVerticesPerBlock = 16384;
 
-std::vector<float> to_float(std::span<const double> values) {
+VertexRow to_float(std::span<const double> values) {
   constexpr double kLargest = std::numeric_limits<float>::max();
-  std::vector<float> out(values.size());
+  VertexRow out(values.size());
   parallel_blocks(values.size(), kVerticesPerBlock, [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i != end; ++i)
       out[i] = std::isnan(values[i]) ? 0.f : static_cast<float>(std::clamp(values[i], -kLargest, kLargest));
@@ -137,7 +137,7 @@ EnvironmentFields compute_environment_fields(const SurfaceMesh& mesh,
   // One scene serves accessibility and every current.
   progress.report(bounds[1], stages[1]);
   const RayScene scene(mesh, occluders);
-  const std::vector<std::uint32_t> order = spatial_order(mesh);  // for every ray stage
+  const LargeVector<std::uint32_t> order = spatial_order(mesh);  // for every ray stage
   // Dense regions share rays among neighbours at the fields' scale (ray_sharing.h), unless the
   // settings ask for every ray.
   const RaySharing plan =

@@ -11,6 +11,7 @@
 
 #include "core/math/vec3.h"
 #include "core/mesh/surface_mesh.h"
+#include "core/mesh/vertex_row.h"
 #include "core/util/progress.h"
 
 namespace corrode {
@@ -44,15 +45,15 @@ struct FieldSettings {
 };
 
 struct EnvironmentFields {
-  std::vector<float> curvature_max;       // max principal curvature, 1/m, convex > 0
-  std::vector<float> curvature_gaussian;  // 1/m^2
-  std::vector<float> curvature_mean;      // 1/m, convex > 0
-  std::vector<float> accessibility;       // tangent-sphere radius, m, in [0, max_accessibility]
-  std::vector<float> orientation;         // normal . up, in [-1, 1]
-  std::vector<std::vector<float>> current;  // one row per current, F of sect. 4.1
-  std::vector<float> salt;                // solid noise in [0, 1]
-  double max_accessibility = 0;           // the cap in force (resolved default)
-  double salt_scale = 0;                  // the noise scale in force (resolved default)
+  VertexRow curvature_max;       // max principal curvature, 1/m, convex > 0
+  VertexRow curvature_gaussian;  // 1/m^2
+  VertexRow curvature_mean;      // 1/m, convex > 0
+  VertexRow accessibility;       // tangent-sphere radius, m, in [0, max_accessibility]
+  VertexRow orientation;         // normal . up, in [-1, 1]
+  std::vector<VertexRow> current;  // one row per current, F of sect. 4.1
+  VertexRow salt;                // solid noise in [0, 1]
+  double max_accessibility = 0;  // the cap in force (resolved default)
+  double salt_scale = 0;         // the noise scale in force (resolved default)
 };
 
 // Computes every field. occluders are further meshes that shadow currents and bound accessibility.

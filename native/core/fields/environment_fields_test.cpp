@@ -149,7 +149,7 @@ TEST(EnvironmentFields, SharingRaysCanBeTurnedOffForEveryVertexsOwnEstimate) {
   // Off: the accessibility of all rays at every vertex, bit for bit.
   const RayScene scene(ground, box);
   Progress progress;
-  const std::vector<float> all_rays =
+  const VertexRow all_rays =
       compute_accessibility(ground, scene, 0.2, 16, 5, Progress::Span(progress, 0, 1, "a"));
   EXPECT_EQ(own.accessibility, all_rays);
   // On: other bits, the same field to within the noise of another seed of all rays.
@@ -157,7 +157,7 @@ TEST(EnvironmentFields, SharingRaysCanBeTurnedOffForEveryVertexsOwnEstimate) {
   EXPECT_NE(shared.current[0], own.current[0]);
   settings.seed = 6;
   const EnvironmentFields other_seed = fields_of(ground, settings, box);
-  const auto mean_difference = [&](const std::vector<float>& a, const std::vector<float>& b) {
+  const auto mean_difference = [&](const VertexRow& a, const VertexRow& b) {
     double sum = 0;
     for (std::size_t v = 0; v < a.size(); ++v) sum += std::abs(a[v] - b[v]);
     return sum / static_cast<double>(a.size());

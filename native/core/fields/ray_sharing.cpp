@@ -35,6 +35,20 @@ int sharing_factor(double ring_edge, double scale) {
   return 1;
 }
 
+namespace {
+
+// The factor of vertex v: from the longest edge of its ring when that alone settles it (the
+// mean is no longer; no square roots on a mesh of even edges), else from the mean edge.
+int vertex_factor(const SurfaceMesh& mesh, std::size_t v, double scale) {
+  double longest_squared = 0;
+  for (std::uint32_t u : mesh.vertex_neighbours(v))
+    longest_squared = std::max(longest_squared, length_squared(mesh.position(u) - mesh.position(v)));
+  if (scale > 0 && longest_squared > 0 && longest_squared * 256 <= scale * scale) return 4;
+  return sharing_factor(mean_ring_edge(mesh, v), scale);
+}
+
+}  // namespace
+
 RaySharing plan_ray_sharing(const SurfaceMesh& mesh, std::span<const std::uint32_t> order, double scale) {
   const std::size_t n = mesh.vertex_count();
   if (order.size() != n) throw InvalidInput("ray sharing: the visiting order needs one entry per vertex");
@@ -43,30 +57,34 @@ RaySharing plan_ray_sharing(const SurfaceMesh& mesh, std::span<const std::uint32
   plan.colour.assign(n, 0);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t v = r.begin(); v != r.end(); ++v)
-      plan.factor[v] = static_cast<std::uint8_t>(sharing_factor(mean_ring_edge(mesh, v), scale));
+      plan.factor[v] = static_cast<std::uint8_t>(vertex_factor(mesh, v, scale));
   });
   plan.any_shared = std::any_of(plan.factor.begin(), plan.factor.end(), [](std::uint8_t k) { return k > 1; });
   if (!plan.any_shared) return plan;
   // Blocks of the order coloured in parallel, each in sequence, a vertex looking only at the
   // neighbours its block coloured before it: the same colours on any number of threads.
-  std::vector<std::uint32_t> rank(n);
+  LargeVector<std::uint32_t> rank(n);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t i = r.begin(); i != r.end(); ++i) rank[order[i]] = static_cast<std::uint32_t>(i);
   });
-  std::vector<std::uint8_t>& colour = plan.colour;
+  LargeVector<std::uint8_t>& colour = plan.colour;
   const std::size_t blocks = (n + kColourBlock - 1) / kColourBlock;
   tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
     const std::size_t first = b * kColourBlock, stop = std::min(n, first + kColourBlock);
     for (std::size_t i = first; i < stop; ++i) {
       const std::uint32_t v = order[i];
-      std::array<int, kColours> held{};
+      // How many of the ring's vertices coloured before v hold each colour, as 16-bit counts
+      // in one word (in registers, where an array's increments wait on each other; a ring of
+      // 65536 of one colour would only change which colour v takes): rank[u] in [first, i).
+      std::uint64_t held = 0;
       for (std::uint32_t u : mesh.vertex_neighbours(v))
-        if (rank[u] >= first && rank[u] < i) ++held[colour[u]];
+        held += static_cast<std::uint64_t>(rank[u] - first < i - first) << (16 * colour[u]);
+      const auto count_of = [&](int c) { return (held >> (16 * c)) & 0xffff; };
       const int start = static_cast<int>(hash_combine(0, kColourStream, v) % kColours);
       int best = start;
       for (int j = 1; j < kColours; ++j) {
         const int c = (start + j) % kColours;
-        if (held[c] < held[best]) best = c;
+        if (count_of(c) < count_of(best)) best = c;
       }
       colour[v] = static_cast<std::uint8_t>(best);
     }

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "core/mesh/surface_mesh.h"
+#include "core/util/large_buffer.h"
 
 namespace corrode {
 
@@ -36,8 +37,8 @@ inline constexpr int kMaxSharedSamples = 64;
 int sharing_factor(double ring_edge, double scale);
 
 struct RaySharing {
-  std::vector<std::uint8_t> factor;  // k per vertex: 1, 2 or 4
-  std::vector<std::uint8_t> colour;  // in [0, 4): the class is colour mod k
+  LargeVector<std::uint8_t> factor;  // k per vertex: 1, 2 or 4
+  LargeVector<std::uint8_t> colour;  // in [0, 4): the class is colour mod k
 
   bool active() const { return any_shared; }
   // True when vertex v traces sample s itself.

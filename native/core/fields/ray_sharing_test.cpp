@@ -19,20 +19,20 @@ RaySharing plan_for(const SurfaceMesh& mesh, double scale) {
   return plan_ray_sharing(mesh, spatial_order(mesh), scale);
 }
 
-std::vector<float> accessibility(const SurfaceMesh& mesh, const RayScene& scene, double cap,
+VertexRow accessibility(const SurfaceMesh& mesh, const RayScene& scene, double cap,
                                  const RaySharing* sharing, std::uint64_t seed = 1) {
   Progress progress;
   return compute_accessibility(mesh, scene, cap, 32, seed, Progress::Span(progress, 0, 1, "a"), {},
                                sharing);
 }
 
-std::vector<float> current(const SurfaceMesh& mesh, const RayScene& scene, const Current& c,
+VertexRow current(const SurfaceMesh& mesh, const RayScene& scene, const Current& c,
                            const RaySharing* sharing, std::uint64_t seed = 1) {
   Progress progress;
   return compute_current(mesh, scene, c, 16, seed, Progress::Span(progress, 0, 1, "c"), {}, sharing);
 }
 
-double mean_abs_difference(const std::vector<float>& a, const std::vector<float>& b) {
+double mean_abs_difference(const VertexRow& a, const VertexRow& b) {
   double sum = 0;
   for (std::size_t i = 0; i < a.size(); ++i) sum += std::abs(a[i] - b[i]);
   return sum / static_cast<double>(a.size());
@@ -46,6 +46,24 @@ TEST(RaySharing, TheFactorFollowsTheRingAgainstTheScale) {
   EXPECT_EQ(sharing_factor(0.001, 1.0), 4);
   EXPECT_EQ(sharing_factor(0.01, 0.0), 1);    // no scale: no sharing
   EXPECT_EQ(sharing_factor(0.0, 1.0), 1);     // isolated vertex
+}
+
+TEST(RaySharing, EachVertexsFactorIsThatOfItsMeanRingEdge) {
+  // A UV sphere's rings run from long edges at the equator to short ones at the poles, and a
+  // slotted block's from square cells to long strips: the plan may settle a factor from the
+  // longest edge alone, but it must be the factor of the mean edge.
+  for (const SurfaceMesh& mesh : {shapes::ellipsoid(0.5, 0.5, 0.3, 40, 120), shapes::slotted_block(0.1, 0.2, 0.6, 0.01)}) {
+    for (double scale : {0.05, 0.2, 0.6}) {
+      const RaySharing plan = plan_for(mesh, scale);
+      for (std::size_t v = 0; v < mesh.vertex_count(); ++v) {
+        double sum = 0;
+        const auto ring = mesh.vertex_neighbours(v);
+        for (std::uint32_t u : ring) sum += length(mesh.position(u) - mesh.position(v));
+        const double mean = ring.empty() ? 0.0 : sum / static_cast<double>(ring.size());
+        ASSERT_EQ(plan.factor[v], sharing_factor(mean, scale)) << "vertex " << v << ", scale " << scale;
+      }
+    }
+  }
 }
 
 TEST(RaySharing, ACoarseMeshSharesNothing) {
@@ -101,9 +119,9 @@ TEST(RaySharing, SharedAccessibilityStillReadsTheSlotAndDiffersFromTracingAllByL
   const RayScene scene(block, {});
   const RaySharing plan = plan_for(block, cap);
   ASSERT_TRUE(plan.active());
-  const std::vector<float> shared = accessibility(block, scene, cap, &plan);
-  const std::vector<float> all = accessibility(block, scene, cap, nullptr);
-  const std::vector<float> other_seed = accessibility(block, scene, cap, nullptr, 2);
+  const VertexRow shared = accessibility(block, scene, cap, &plan);
+  const VertexRow all = accessibility(block, scene, cap, nullptr);
+  const VertexRow other_seed = accessibility(block, scene, cap, nullptr, 2);
   int centre = 0;
   double centre_sum = 0;
   for (std::size_t v = 0; v < block.vertex_count(); ++v) {
@@ -132,9 +150,9 @@ TEST(RaySharing, SharedCurrentKeepsTheShadowAndItsMean) {
   const RaySharing plan = plan_for(ground, 0.1 * ground.bounding_diagonal());
   ASSERT_TRUE(plan.active());
   const Current c{{0.3, 0.0, -1.0}, 1.0, 10.0};
-  const std::vector<float> shared = current(ground, scene, c, &plan);
-  const std::vector<float> all = current(ground, scene, c, nullptr);
-  const std::vector<float> other_seed = current(ground, scene, c, nullptr, 2);
+  const VertexRow shared = current(ground, scene, c, &plan);
+  const VertexRow all = current(ground, scene, c, nullptr);
+  const VertexRow other_seed = current(ground, scene, c, nullptr, 2);
   double mean_shared = 0, mean_all = 0;
   std::size_t shadow_shared = 0, shadow_all = 0;
   for (std::size_t v = 0; v < ground.vertex_count(); ++v) {
@@ -164,7 +182,7 @@ TEST(RaySharing, SharedCurrentAtAPoleOfHundredsOfNeighboursStaysAMean) {
   ASSERT_GE(sphere.vertex_neighbours(pole).size(), 1200u);
   ASSERT_EQ(plan.factor[pole], 4);
   const Current c{{0, 0, -1}, 1.0, 20.0};
-  const std::vector<float> shared = current(sphere, scene, c, &plan);
+  const VertexRow shared = current(sphere, scene, c, &plan);
   double all = 0;  // the unshared pole's value, averaged over seeds
   constexpr int kSeeds = 4;
   for (int seed = 1; seed <= kSeeds; ++seed) all += current(sphere, scene, c, nullptr, seed)[pole];
@@ -182,7 +200,7 @@ TEST(RaySharing, SharedFieldsAreTheSameOnOneAndTwoThreads) {
   const RaySharing plan = plan_for(torus, 0.05 * torus.bounding_diagonal());
   ASSERT_TRUE(plan.active());
   const Current c{{1, 0, -0.2}, 1.0, 15.0};
-  std::vector<float> a1, c1, a2, c2;
+  VertexRow a1, c1, a2, c2;
   {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
     a1 = accessibility(torus, scene, 0.2, &plan);

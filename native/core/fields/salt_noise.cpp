@@ -92,12 +92,12 @@ double SolidNoise::fractal(const Vec3& p) const {
   return sum / total;
 }
 
-std::vector<float> compute_salt(const SurfaceMesh& mesh, double scale, std::uint64_t seed,
+VertexRow compute_salt(const SurfaceMesh& mesh, double scale, std::uint64_t seed,
                                 Progress::Span progress) {
   if (!(scale > 0) || !std::isfinite(scale))
     throw InvalidInput("salt scale must be a positive number of metres, got " + std::to_string(scale));
   const SolidNoise noise(seed);
-  std::vector<float> salt(mesh.vertex_count());
+  VertexRow salt(mesh.vertex_count());
   parallel_for_reporting(
       mesh.vertex_count(), progress,
       [&](std::size_t v) {

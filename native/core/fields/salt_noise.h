@@ -6,6 +6,7 @@
 
 #include "core/math/vec3.h"
 #include "core/mesh/surface_mesh.h"
+#include "core/mesh/vertex_row.h"
 #include "core/util/progress.h"
 
 namespace corrode {
@@ -28,7 +29,7 @@ class SolidNoise {
 };
 
 // Salt per vertex in [0, 1]: fractal noise at position / scale, mapped from [-1, 1].
-std::vector<float> compute_salt(const SurfaceMesh& mesh, double scale, std::uint64_t seed,
+VertexRow compute_salt(const SurfaceMesh& mesh, double scale, std::uint64_t seed,
                                 Progress::Span progress);
 
 }  // namespace corrode

@@ -14,7 +14,7 @@
 namespace corrode {
 namespace {
 
-std::vector<float> salt_of(const SurfaceMesh& mesh, double scale, std::uint64_t seed) {
+VertexRow salt_of(const SurfaceMesh& mesh, double scale, std::uint64_t seed) {
   Progress progress;
   return compute_salt(mesh, scale, seed, Progress::Span(progress, 0, 1, "salt"));
 }
@@ -42,16 +42,16 @@ double correlation(const std::vector<double>& a, const std::vector<double>& b) {
 
 TEST(SaltNoise, SameSeedIsBitIdenticalDifferentSeedsDiffer) {
   const SurfaceMesh mesh = shapes::icosphere(1.0, 4);
-  const std::vector<float> a = salt_of(mesh, 0.3, 7);
-  const std::vector<float> b = salt_of(mesh, 0.3, 7);
+  const VertexRow a = salt_of(mesh, 0.3, 7);
+  const VertexRow b = salt_of(mesh, 0.3, 7);
   EXPECT_EQ(a, b);
-  std::vector<float> serial;
+  VertexRow serial;
   {
     tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
     serial = salt_of(mesh, 0.3, 7);
   }
   EXPECT_EQ(a, serial);
-  const std::vector<float> c = salt_of(mesh, 0.3, 8);
+  const VertexRow c = salt_of(mesh, 0.3, 8);
   std::size_t differ = 0;
   for (std::size_t i = 0; i < a.size(); ++i) differ += a[i] != c[i];
   EXPECT_GT(differ, a.size() * 9 / 10);
@@ -76,7 +76,7 @@ TEST(SaltNoise, GradientNoiseIsZeroOnTheLatticeAndBounded) {
 
 TEST(SaltNoise, FillsTheUnitRangeWithLittleClipping) {
   const SurfaceMesh mesh = shapes::icosphere(10.0, 6);  // 40962 vertices over many features
-  std::vector<float> s = salt_of(mesh, 1.0, 11);
+  VertexRow s = salt_of(mesh, 1.0, 11);
   double mean = 0;
   std::size_t clipped = 0;
   for (float x : s) {
@@ -111,11 +111,11 @@ TEST(SaltNoise, NearbyPointsAgreeFarPointsDecorrelate) {
 
 TEST(SaltNoise, ScalingMeshAndScaleTogetherChangesNothing) {
   const SurfaceMesh mesh = shapes::torus(2.0, 0.5, 64, 24);
-  const std::vector<float> base = salt_of(mesh, 0.4, 21);
+  const VertexRow base = salt_of(mesh, 0.4, 21);
   // A power of two scales exactly, so the values are bit-identical.
   EXPECT_EQ(salt_of(scaled(mesh, 4.0), 1.6, 21), base);
   // Other factors agree to rounding.
-  const std::vector<float> other = salt_of(scaled(mesh, 0.037), 0.4 * 0.037, 21);
+  const VertexRow other = salt_of(scaled(mesh, 0.037), 0.4 * 0.037, 21);
   for (std::size_t i = 0; i < base.size(); ++i) ASSERT_NEAR(other[i], base[i], 1e-5f);
 }
 

@@ -40,7 +40,7 @@ std::uint32_t cell(double x, double lo, double scale, std::uint32_t cells) {
 
 }  // namespace
 
-std::vector<std::uint32_t> spatial_order(const SurfaceMesh& mesh) {
+LargeVector<std::uint32_t> spatial_order(const SurfaceMesh& mesh) {
   const std::size_t n = mesh.vertex_count();
   const Vec3 lo = mesh.bounds_min(), hi = mesh.bounds_max();
   const int bits = bits_per_axis(n);
@@ -51,7 +51,7 @@ std::vector<std::uint32_t> spatial_order(const SurfaceMesh& mesh) {
     const double extent = hi[k] - lo[k];
     scale[k] = extent > 0 ? cells / extent : 0.0;  // a flat axis: every vertex in cell 0
   }
-  std::vector<std::uint16_t> code(n);
+  LargeVector<std::uint16_t> code(n);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 8192),
                     [&](const tbb::blocked_range<std::size_t>& r) {
                       for (std::size_t v = r.begin(); v != r.end(); ++v) {
@@ -66,14 +66,14 @@ std::vector<std::uint32_t> spatial_order(const SurfaceMesh& mesh) {
   std::vector<std::uint32_t> start(all_cells + 1, 0);
   for (std::uint16_t c : code) ++start[c + 1];
   for (std::size_t c = 0; c < all_cells; ++c) start[c + 1] += start[c];
-  std::vector<std::uint32_t> order(n);
+  LargeVector<std::uint32_t> order(n);
   for (std::size_t v = 0; v < n; ++v) order[start[code[v]]++] = static_cast<std::uint32_t>(v);
   return order;
 }
 
 std::span<const std::uint32_t> visit_order(const SurfaceMesh& mesh,
                                            std::span<const std::uint32_t> given,
-                                           std::vector<std::uint32_t>& storage) {
+                                           LargeVector<std::uint32_t>& storage) {
   if (given.empty() && mesh.vertex_count() > 0) {
     storage = spatial_order(mesh);
     return storage;

@@ -16,18 +16,19 @@
 #include <vector>
 
 #include "core/mesh/surface_mesh.h"
+#include "core/util/large_buffer.h"
 
 namespace corrode {
 
 // A permutation of [0, vertex_count): vertex indices sorted by the Morton code of their cell in
 // a grid of 2^(3b) cells over the bounds (b = 5, or the largest b with 2^(3b) <= vertex count),
 // ties in index order. Depends only on the positions.
-std::vector<std::uint32_t> spatial_order(const SurfaceMesh& mesh);
+LargeVector<std::uint32_t> spatial_order(const SurfaceMesh& mesh);
 
 // The order a stage visits the vertices in: `given` when not empty (it must have one entry per
 // vertex, else InvalidInput), otherwise spatial_order(mesh), kept in `storage`.
 std::span<const std::uint32_t> visit_order(const SurfaceMesh& mesh,
                                            std::span<const std::uint32_t> given,
-                                           std::vector<std::uint32_t>& storage);
+                                           LargeVector<std::uint32_t>& storage);
 
 }  // namespace corrode

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <span>
 #include <vector>
 
 #include "core/mesh/shape_generators.h"
@@ -12,8 +13,8 @@
 namespace corrode {
 namespace {
 
-bool is_permutation_of_vertices(const std::vector<std::uint32_t>& order, std::size_t n) {
-  std::vector<std::uint32_t> sorted = order;
+bool is_permutation_of_vertices(std::span<const std::uint32_t> order, std::size_t n) {
+  std::vector<std::uint32_t> sorted(order.begin(), order.end());
   std::sort(sorted.begin(), sorted.end());
   std::vector<std::uint32_t> all(n);
   std::iota(all.begin(), all.end(), 0u);
@@ -21,7 +22,7 @@ bool is_permutation_of_vertices(const std::vector<std::uint32_t>& order, std::si
 }
 
 // Mean distance between vertices visited one after the other.
-double mean_step(const SurfaceMesh& mesh, const std::vector<std::uint32_t>& order) {
+double mean_step(const SurfaceMesh& mesh, std::span<const std::uint32_t> order) {
   double sum = 0;
   for (std::size_t i = 1; i < order.size(); ++i)
     sum += length(mesh.position(order[i]) - mesh.position(order[i - 1]));
@@ -35,7 +36,7 @@ SurfaceMesh shuffled_torus() {
 
 TEST(SpatialOrder, IsAPermutationThatWalksInSmallSteps) {
   const SurfaceMesh mesh = shuffled_torus();
-  const std::vector<std::uint32_t> order = spatial_order(mesh);
+  const LargeVector<std::uint32_t> order = spatial_order(mesh);
   ASSERT_TRUE(is_permutation_of_vertices(order, mesh.vertex_count()));
   std::vector<std::uint32_t> index_order(mesh.vertex_count());
   std::iota(index_order.begin(), index_order.end(), 0u);
@@ -50,7 +51,7 @@ TEST(SpatialOrder, IsAPermutationThatWalksInSmallSteps) {
 TEST(SpatialOrder, KeepsAnOrderedMeshInIndexOrderWithinACell) {
   // A 64 x 64 grid plane: 2 x 2 of its vertices share a cell, visited in index order.
   const SurfaceMesh plane = shapes::plane(1.0, 63);
-  const std::vector<std::uint32_t> order = spatial_order(plane);
+  const LargeVector<std::uint32_t> order = spatial_order(plane);
   std::size_t ascending = 0;
   for (std::size_t i = 1; i < order.size(); ++i) ascending += order[i] > order[i - 1];
   EXPECT_GT(ascending, order.size() * 7 / 10);
@@ -61,7 +62,8 @@ TEST(SpatialOrder, FollowsTheMortonCurveAndKeepsIndexOrderInACell) {
   const std::vector<Vec3> positions = {{1, 1, 0}, {0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}};
   const SurfaceMesh mesh(positions, {{1, 2, 0}, {1, 0, 3}, {2, 4, 0}});
   // Z order: (0,0), (1,0), (0,1), (1,1) by x in bit 0 and y in bit 1; the duplicates by index.
-  EXPECT_EQ(spatial_order(mesh), (std::vector<std::uint32_t>{1, 2, 3, 0, 4}));
+  const LargeVector<std::uint32_t> order = spatial_order(mesh);
+  EXPECT_EQ(std::vector<std::uint32_t>(order.begin(), order.end()), (std::vector<std::uint32_t>{1, 2, 3, 0, 4}));
 }
 
 TEST(SpatialOrder, DependsOnlyOnThePositions) {
@@ -71,13 +73,13 @@ TEST(SpatialOrder, DependsOnlyOnThePositions) {
 
 TEST(SpatialOrder, VisitOrderTakesAGivenOrderOrMakesOne) {
   const SurfaceMesh mesh = shapes::plane(1.0, 4);
-  std::vector<std::uint32_t> storage;
+  LargeVector<std::uint32_t> storage;
   const auto made = visit_order(mesh, {}, storage);
   EXPECT_TRUE(is_permutation_of_vertices(std::vector<std::uint32_t>(made.begin(), made.end()),
                                          mesh.vertex_count()));
   std::vector<std::uint32_t> reversed(mesh.vertex_count());
   std::iota(reversed.rbegin(), reversed.rend(), 0u);
-  std::vector<std::uint32_t> unused;
+  LargeVector<std::uint32_t> unused;
   const auto given = visit_order(mesh, reversed, unused);
   EXPECT_EQ(given.data(), reversed.data());
   EXPECT_TRUE(unused.empty());

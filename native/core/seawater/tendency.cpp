@@ -26,9 +26,9 @@ TendencyWeights table2_weights() {
 namespace {
 
 // The q-quantile of |values| (q in [0, 1]), by selection on a copy.
-double abs_quantile(const std::vector<float>& values, double q) {
+double abs_quantile(std::span<const float> values, double q) {
   if (values.empty()) return 0.0;
-  std::vector<float> magnitudes(values.size());
+  VertexRow magnitudes(values.size());
   std::transform(values.begin(), values.end(), magnitudes.begin(), [](float x) { return std::fabs(x); });
   const auto k = static_cast<std::size_t>(q * static_cast<double>(magnitudes.size() - 1));
   std::nth_element(magnitudes.begin(), magnitudes.begin() + static_cast<std::ptrdiff_t>(k), magnitudes.end());
@@ -48,7 +48,7 @@ float signed_robust(float value, double scale) {
 
 NormalisedFactors normalise_factors(const EnvironmentFields& fields, std::size_t current_row) {
   const std::size_t n = fields.orientation.size();
-  const auto check = [n](const std::vector<float>& f, const char* name) {
+  const auto check = [n](std::span<const float> f, const char* name) {
     if (f.size() != n) throw InvalidInput(std::string("field '") + name + "' has the wrong length");
   };
   check(fields.curvature_max, "curvature_max");

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "core/fields/environment_fields.h"
-#include "core/util/large_buffer.h"
+#include "core/mesh/vertex_row.h"
 
 namespace corrode {
 
@@ -30,9 +30,6 @@ using TendencyWeights = std::array<std::array<double, kFactorCount>, kRustTypeCo
 // Seed 000 Table 2.
 TendencyWeights table2_weights();
 
-// Rows of N values filled in parallel: never zero-filled first, and on huge pages when large
-// (LargeVector). A run computes them once per current, for every vertex of the mesh.
-using VertexRow = LargeVector<float>;
 
 // The fields mapped to comparable [0, 1] factors before weighting (see tendency.cpp for each
 // mapping and why). One row per factor, each of length N.

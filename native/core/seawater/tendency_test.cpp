@@ -78,7 +78,7 @@ TEST(Tendency, SameOnOneThreadAsOnMany) {
   EnvironmentFields f;
   for (auto* field : {&f.curvature_max, &f.curvature_gaussian, &f.accessibility, &f.orientation, &f.salt})
     field->resize(n);
-  f.current.assign(1, std::vector<float>(n));
+  f.current.assign(1, VertexRow(n));
   for (std::size_t v = 0; v < n; ++v) {
     const float x = static_cast<float>(v) / n;
     f.curvature_max[v] = std::sin(40 * x) * 3;

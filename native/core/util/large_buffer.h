@@ -1,8 +1,12 @@
-// Large buffers (maps, mesh arrays of millions of elements): allocated without zero-filling and,
-// from 4 MiB, straight from the kernel on transparent huge pages. A stage that makes such a
-// buffer writes every element of it in parallel, so its pages are first touched by the threads
-// that use them instead of by a serial memset; with 2 MiB pages a 64 MiB plane takes some 32 page
-// faults instead of 16000, which on a virtual machine cost as much as the work they wait on.
+// Large buffers (maps, mesh arrays, per-vertex rows): allocated without zero-filling and, from
+// 256 KiB, straight from the kernel on transparent huge pages. A stage that makes such a buffer
+// writes every element of it in parallel, so its pages are first touched by the threads that use
+// them instead of by a serial memset; with 2 MiB pages a 64 MiB plane takes some 32 page faults
+// instead of 16000. On a virtual machine a fresh 4 KiB page costs some 8 us to touch, so a 2 MB
+// row of one float per vertex of a 1M-triangle mesh took 4 ms before its first value, against
+// 0.07 ms on one huge page; glibc hands blocks that large out afresh from the kernel on nearly
+// every allocation, so the heap's pages are no warmer. A block between 256 KiB and 2 MiB takes a
+// whole huge page.
 //
 // The kernel zeroes every page it hands out, and on a virtual machine that first touch is the
 // dearest part of a fresh page. A ReuseScope keeps the large blocks given back while it lives and
@@ -28,7 +32,7 @@ namespace corrode {
 namespace large_buffer {
 
 constexpr std::size_t kHugePage = std::size_t{2} << 20;
-constexpr std::size_t kThreshold = std::size_t{4} << 20;  // below this, the heap serves better
+constexpr std::size_t kThreshold = std::size_t{256} << 10;  // below this, the heap serves better
 
 inline std::size_t rounded(std::size_t bytes) { return (bytes + kHugePage - 1) / kHugePage * kHugePage; }
 
