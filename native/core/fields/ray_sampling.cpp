@@ -10,6 +10,9 @@
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#endif
 
 namespace corrode {
 
@@ -61,11 +64,69 @@ Vec3 from_frame(const Vec3& t, const Vec3& b, const Vec3& n, double cos_theta, d
   return t * (sin_theta * c) + b * (sin_theta * s) + n * cos_theta;
 }
 
-// from_frame for count samples, two at a time with SSE2: the same operations in the same order
-// as the scalar form, so the same bits (checked by ray_sampling_test).
+#if defined(__x86_64__) && defined(__GNUC__)
+#define CORRODE_FROM_FRAME_AVX2 1
+// from_frame four at a time where the CPU has AVX2, as the SSE2 loop below does two at a time:
+// the same operations in the same order (no FMA: the target adds none), so the same bits. The
+// directions were a fifth of a shared-ray current's time on a 1M-triangle torus.
+__attribute__((target("avx2"))) inline __m256d horner_avx2(__m256d x2, __m256d acc, double coefficient) {
+  return _mm256_add_pd(_mm256_set1_pd(coefficient), _mm256_mul_pd(x2, acc));
+}
+
+__attribute__((target("avx2"))) inline __m256d axis_avx2(double tc, double bc, double nc, __m256d along_t,
+                                                         __m256d along_b, __m256d ct) {
+  return _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(_mm256_set1_pd(tc), along_t), _mm256_mul_pd(_mm256_set1_pd(bc), along_b)),
+                       _mm256_mul_pd(_mm256_set1_pd(nc), ct));
+}
+
+__attribute__((target("avx2"))) int from_frame_avx2(const Vec3& t, const Vec3& b, const Vec3& n,
+                                                    const double* cos_theta, const double* turns,
+                                                    int count, Vec3* out) {
+  int k = 0;
+  for (; k + 4 <= count; k += 4) {
+    const __m256d ct = _mm256_loadu_pd(cos_theta + k), tr = _mm256_loadu_pd(turns + k);
+    const __m256d st = _mm256_sqrt_pd(
+        _mm256_max_pd(_mm256_sub_pd(_mm256_set1_pd(1.0), _mm256_mul_pd(ct, ct)), _mm256_setzero_pd()));
+    const __m256d f = _mm256_sub_pd(tr, _mm256_cvtepi32_pd(_mm256_cvttpd_epi32(tr)));
+    const __m128i quarter =
+        _mm256_cvttpd_epi32(_mm256_add_pd(_mm256_mul_pd(_mm256_set1_pd(4.0), f), _mm256_set1_pd(0.5)));
+    const __m256d x = _mm256_mul_pd(_mm256_set1_pd(kTwoPi),
+                                    _mm256_sub_pd(f, _mm256_mul_pd(_mm256_set1_pd(0.25), _mm256_cvtepi32_pd(quarter))));
+    const __m256d x2 = _mm256_mul_pd(x, x);
+    const __m256d sx = _mm256_mul_pd(
+        x, horner_avx2(x2, horner_avx2(x2, horner_avx2(x2, horner_avx2(x2, _mm256_set1_pd(kSin9), kSin7), kSin5), kSin3), 1.0));
+    const __m256d cx = horner_avx2(
+        x2, horner_avx2(x2, horner_avx2(x2, horner_avx2(x2, horner_avx2(x2, _mm256_set1_pd(kCos10), kCos8), kCos6), kCos4), kCos2),
+        1.0);
+    const __m128i q = _mm_and_si128(quarter, _mm_set1_epi32(3));
+    const __m256d odd = _mm256_cvtepi32_pd(_mm_and_si128(q, _mm_set1_epi32(1)));
+    const __m128i one = _mm_set1_epi32(1);
+    const __m256d sin_sign = _mm256_cvtepi32_pd(_mm_sub_epi32(one, _mm_slli_epi32(_mm_srli_epi32(q, 1), 1)));
+    const __m256d cos_sign = _mm256_cvtepi32_pd(
+        _mm_sub_epi32(one, _mm_slli_epi32(_mm_and_si128(_mm_xor_si128(q, _mm_srli_epi32(q, 1)), one), 1)));
+    const __m256d s = _mm256_mul_pd(sin_sign, _mm256_add_pd(sx, _mm256_mul_pd(odd, _mm256_sub_pd(cx, sx))));
+    const __m256d c = _mm256_mul_pd(cos_sign, _mm256_add_pd(cx, _mm256_mul_pd(odd, _mm256_sub_pd(sx, cx))));
+    const __m256d along_t = _mm256_mul_pd(st, c), along_b = _mm256_mul_pd(st, s);
+    alignas(32) double x_out[4], y_out[4], z_out[4];
+    _mm256_store_pd(x_out, axis_avx2(t.x, b.x, n.x, along_t, along_b, ct));
+    _mm256_store_pd(y_out, axis_avx2(t.y, b.y, n.y, along_t, along_b, ct));
+    _mm256_store_pd(z_out, axis_avx2(t.z, b.z, n.z, along_t, along_b, ct));
+    for (int j = 0; j < 4; ++j) out[k + j] = {x_out[j], y_out[j], z_out[j]};
+  }
+  return k;
+}
+
+const bool kHasAvx2 = __builtin_cpu_supports("avx2");
+#endif
+
+// from_frame for count samples, four at a time with AVX2 or two at a time with SSE2: the same
+// operations in the same order as the scalar form, so the same bits (checked by ray_sampling_test).
 void from_frame(const Vec3& t, const Vec3& b, const Vec3& n, const double* cos_theta,
                 const double* turns, int count, Vec3* out) {
   int k = 0;
+#if defined(CORRODE_FROM_FRAME_AVX2)
+  if (kHasAvx2) k = from_frame_avx2(t, b, n, cos_theta, turns, count, out);
+#endif
 #if defined(__SSE2__)
   const auto splat = [](double v) { return _mm_set1_pd(v); };
   for (; k + 2 <= count; k += 2) {
