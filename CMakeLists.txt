@@ -13,6 +13,12 @@ endif()
 option(CORRODE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CORRODE_BUILD_TESTS "Build the GoogleTest suite" ON)
 
+# -O3 where CMake's RelWithDebInfo gives -O2: the mesh ingest runs some 15 % faster, the tendencies
+# 20 % (docs/performance.md). No fast-math either way, so the same bits. Sanitizer builds keep -O2.
+if(NOT CORRODE_SANITIZE)
+  string(REPLACE "-O2" "-O3" CMAKE_CXX_FLAGS_RELWITHDEBINFO "${CMAKE_CXX_FLAGS_RELWITHDEBINFO}")
+endif()
+
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(CORRODE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

@@ -89,7 +89,10 @@ std::string safe_stem(const std::string& name) {
   for (char c : name)
     out += (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.') ? c : '_';
   while (!out.empty() && out.front() == '.') out.erase(out.begin());
-  for (std::size_t dots; (dots = out.find("..")) != std::string::npos;) out.replace(dots, 2, "_");
+  for (std::size_t dots; (dots = out.find("..")) != std::string::npos;) {
+    out[dots] = '_';  // ".." -> "_", without replace(), which GCC 12 at -O3 warns about wrongly
+    out.erase(dots + 1, 1);
+  }
   return out.empty() ? "object" : out;
 }
 

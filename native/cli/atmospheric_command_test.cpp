@@ -50,7 +50,10 @@ std::string plane_obj(int cells, bool with_uvs) {
     for (int i = 0; i < cells; ++i) {
       const int a = j * (cells + 1) + i + 1, b = a + 1, c = a + cells + 2, d = a + cells + 1;
       obj << "f";
-      for (const int v : {a, b, c, d}) obj << " " << v << (with_uvs ? "/" + std::to_string(v) : "");
+      for (const int v : {a, b, c, d}) {
+        obj << " " << v;
+        if (with_uvs) obj << "/" << v;
+      }
       obj << "\n";
     }
   return obj.str();
