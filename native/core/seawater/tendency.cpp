@@ -1,6 +1,8 @@
 #include "core/seawater/tendency.h"
 
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_invoke.h>
+#include <tbb/parallel_reduce.h>
 
 #include <algorithm>
 #include <cmath>
@@ -35,6 +37,18 @@ double abs_quantile(std::span<const float> values, double q) {
   return magnitudes[k];
 }
 
+// The largest of f(values[i]) over a non-empty row, block by block.
+template <class F>
+float largest(std::span<const float> values, F f) {
+  return tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, values.size(), 16384), f(values[0]),
+      [&](const tbb::blocked_range<std::size_t>& r, float best) {
+        for (std::size_t i = r.begin(); i != r.end(); ++i) best = std::max(best, f(values[i]));
+        return best;
+      },
+      [](float a, float b) { return std::max(a, b); });
+}
+
 // Vertices per parallel task: every vertex is computed alone, so the split changes no bit.
 constexpr std::size_t kGrain = 16384;
 
@@ -65,11 +79,12 @@ NormalisedFactors normalise_factors(const EnvironmentFields& fields, std::size_t
   double scale_max = 0, scale_gaussian = 0;
   tbb::parallel_invoke([&] { scale_max = abs_quantile(fields.curvature_max, 0.95); },
                        [&] { scale_gaussian = abs_quantile(fields.curvature_gaussian, 0.95); });
-  const float top_accessibility =
-      n ? *std::max_element(fields.accessibility.begin(), fields.accessibility.end()) : 0.f;
+  // Maxima block by block (exact in any order): serial, the four rows of the 1M torus took a
+  // third of the normalisation.
+  const float top_accessibility = n ? largest(fields.accessibility, [](float x) { return x; }) : 0.f;
   float strongest = 0;
   for (const auto& row : fields.current)
-    for (float x : row) strongest = std::max(strongest, std::fabs(x));
+    strongest = std::max(strongest, largest(row, [](float x) { return std::fabs(x); }));
   for (std::size_t k = 0; k < kFactorCount; ++k) f[k].resize(n);
   parallel_blocks(n, kGrain, [&](std::size_t begin, std::size_t end) {
     for (std::size_t v = begin; v < end; ++v) {
