@@ -99,7 +99,7 @@ py::dict tendencies(const py::dict& fields, const std::vector<std::vector<double
       for (std::size_t k = 0; k < kFactorCount; ++k) w[t][k] = weights[t][k];
     }
   }
-  const auto result = compute_tendencies(normalise_factors(f, current_row), w);
+  const auto result = tendencies(f, current_row, w);
   py::dict out;
   for (std::size_t t = 0; t < kRustTypeCount; ++t)
     out[py::str(kRustTypeNames[t].data(), kRustTypeNames[t].size())] = to_numpy(result[t]);

@@ -335,7 +335,7 @@ std::vector<Row> run_case(const Case& c, const std::set<std::string>& stages, bo
     const TendencyWeights weights = table2_weights();
     float checksum = 0;
     rows.push_back(simple("tendencies", [&] {
-      const auto t = compute_tendencies(normalise_factors(fields, 0), weights);
+      const auto t = tendencies(fields, 0, weights);
       checksum += t[0].empty() ? 0.0f : t[0][0];
     }));
     if (!std::isfinite(checksum)) std::fprintf(stderr, "warning: non-finite tendency\n");

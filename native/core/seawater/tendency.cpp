@@ -60,7 +60,15 @@ float signed_robust(float value, double scale) {
 
 }  // namespace
 
-NormalisedFactors normalise_factors(const EnvironmentFields& fields, std::size_t current_row) {
+namespace {
+
+// What the normalisation divides by, from whole rows: the fields checked against each other.
+struct FactorScales {
+  double max_curvature = 0, gaussian = 0;
+  float top_accessibility = 0, strongest_current = 0;
+};
+
+FactorScales factor_scales(const EnvironmentFields& fields, std::size_t current_row) {
   const std::size_t n = fields.orientation.size();
   const auto check = [n](std::span<const float> f, const char* name) {
     if (f.size() != n) throw InvalidInput(std::string("field '") + name + "' has the wrong length");
@@ -72,36 +80,99 @@ NormalisedFactors normalise_factors(const EnvironmentFields& fields, std::size_t
   for (const auto& row : fields.current) check(row, "current");
   if (!fields.current.empty() && current_row >= fields.current.size())
     throw InvalidInput("current index out of range");
-
-  NormalisedFactors out;
-  auto& f = out.factor;
+  FactorScales scales;
   // The two selections are the serial part: they run side by side.
-  double scale_max = 0, scale_gaussian = 0;
-  tbb::parallel_invoke([&] { scale_max = abs_quantile(fields.curvature_max, 0.95); },
-                       [&] { scale_gaussian = abs_quantile(fields.curvature_gaussian, 0.95); });
+  tbb::parallel_invoke([&] { scales.max_curvature = abs_quantile(fields.curvature_max, 0.95); },
+                       [&] { scales.gaussian = abs_quantile(fields.curvature_gaussian, 0.95); });
   // Maxima block by block (exact in any order): serial, the four rows of the 1M torus took a
   // third of the normalisation.
-  const float top_accessibility = n ? largest(fields.accessibility, [](float x) { return x; }) : 0.f;
-  float strongest = 0;
+  scales.top_accessibility = n ? largest(fields.accessibility, [](float x) { return x; }) : 0.f;
   for (const auto& row : fields.current)
-    strongest = std::max(strongest, largest(row, [](float x) { return std::fabs(x); }));
+    scales.strongest_current = std::max(scales.strongest_current, largest(row, [](float x) { return std::fabs(x); }));
+  return scales;
+}
+
+// The six factors of vertex v, in Table 2's column order.
+void normalised(const EnvironmentFields& fields, const FactorScales& scales, std::size_t current_row,
+                std::size_t v, float* f) {
+  // M, G: signed curvatures, convex (and synclastic) above 0.5, concave (and saddle) below.
+  f[0] = signed_robust(fields.curvature_max[v], scales.max_curvature);
+  f[1] = signed_robust(fields.curvature_gaussian[v], scales.gaussian);
+  // A: tangent-sphere radius over the largest radius on the mesh (the cap on open surfaces).
+  f[2] = scales.top_accessibility > 0 ? fields.accessibility[v] / scales.top_accessibility : 0.f;
+  // O: the dot of the normal with gravity (-up), to [0, 1]: undersides (1) corrode more than
+  // topsides (0) (seed 000 sect. 4.1, after Chandler 1985).
+  f[3] = 0.5f * (1.0f - fields.orientation[v]);
+  // F: the current in force over the strongest |F| of all currents, to [0, 1] with still
+  // water below 0.5; one scale for every current keeps their relative velocities (seed 000
+  // Fig. 13). No currents, or none moving: a neutral 0.5.
+  f[4] = scales.strongest_current > 0 ? 0.5f + 0.5f * fields.current[current_row][v] / scales.strongest_current : 0.5f;
+  // S: the salt noise is already in [0, 1].
+  f[5] = fields.salt[v];
+}
+
+void check_weights(const TendencyWeights& weights) {
+  for (const auto& row : weights)
+    for (double w : row)
+      if (!std::isfinite(w)) throw InvalidInput("tendency weights must be finite");
+}
+
+// T[type][v] for v in [begin, end) from the factors x[factor][v - begin], summed factor by
+// factor in Table 2's column order (the same bits whichever way the factors were stored).
+void weigh(const TendencyWeights& weights, const float* const* x, std::size_t begin, std::size_t end,
+           std::array<VertexRow, kRustTypeCount>& out) {
+  for (std::size_t type = 0; type < kRustTypeCount; ++type) {
+    float* t = out[type].data() + begin;
+    std::fill(t, t + (end - begin), 0.f);
+    for (std::size_t factor = 0; factor < kFactorCount; ++factor) {
+      const float w = static_cast<float>(weights[type][factor]);
+      if (w == 0.f) continue;
+      const float* xf = x[factor];
+      for (std::size_t i = 0; i < end - begin; ++i) t[i] += w * xf[i];
+    }
+  }
+}
+
+}  // namespace
+
+NormalisedFactors normalise_factors(const EnvironmentFields& fields, std::size_t current_row) {
+  const std::size_t n = fields.orientation.size();
+  const FactorScales scales = factor_scales(fields, current_row);
+  NormalisedFactors out;
+  auto& f = out.factor;
   for (std::size_t k = 0; k < kFactorCount; ++k) f[k].resize(n);
   parallel_blocks(n, kGrain, [&](std::size_t begin, std::size_t end) {
     for (std::size_t v = begin; v < end; ++v) {
-      // M, G: signed curvatures, convex (and synclastic) above 0.5, concave (and saddle) below.
-      f[0][v] = signed_robust(fields.curvature_max[v], scale_max);
-      f[1][v] = signed_robust(fields.curvature_gaussian[v], scale_gaussian);
-      // A: tangent-sphere radius over the largest radius on the mesh (the cap on open surfaces).
-      f[2][v] = top_accessibility > 0 ? fields.accessibility[v] / top_accessibility : 0.f;
-      // O: the dot of the normal with gravity (-up), to [0, 1]: undersides (1) corrode more than
-      // topsides (0) (seed 000 sect. 4.1, after Chandler 1985).
-      f[3][v] = 0.5f * (1.0f - fields.orientation[v]);
-      // F: the current in force over the strongest |F| of all currents, to [0, 1] with still
-      // water below 0.5; one scale for every current keeps their relative velocities (seed 000
-      // Fig. 13). No currents, or none moving: a neutral 0.5.
-      f[4][v] = strongest > 0 ? 0.5f + 0.5f * fields.current[current_row][v] / strongest : 0.5f;
-      // S: the salt noise is already in [0, 1].
-      f[5][v] = fields.salt[v];
+      float x[kFactorCount];
+      normalised(fields, scales, current_row, v, x);
+      for (std::size_t k = 0; k < kFactorCount; ++k) f[k][v] = x[k];
+    }
+  });
+  return out;
+}
+
+std::array<VertexRow, kRustTypeCount> tendencies(const EnvironmentFields& fields, std::size_t current_row,
+                                                 const TendencyWeights& weights) {
+  check_weights(weights);
+  const std::size_t n = fields.orientation.size();
+  const FactorScales scales = factor_scales(fields, current_row);
+  std::array<VertexRow, kRustTypeCount> out;
+  for (auto& t : out) t.resize(n);
+  // A block's factors a slice at a time in a buffer that stays in cache, never in rows of their
+  // own: the rows were half the memory traffic of the 1M torus's tendencies.
+  constexpr std::size_t kSlice = 1024;
+  parallel_blocks(n, kGrain, [&](std::size_t begin, std::size_t end) {
+    float buffer[kFactorCount][kSlice];
+    const float* x[kFactorCount];
+    for (std::size_t k = 0; k < kFactorCount; ++k) x[k] = buffer[k];
+    for (std::size_t first = begin; first < end; first += kSlice) {
+      const std::size_t last = std::min(end, first + kSlice);
+      for (std::size_t v = first; v < last; ++v) {
+        float f[kFactorCount];
+        normalised(fields, scales, current_row, v, f);
+        for (std::size_t k = 0; k < kFactorCount; ++k) buffer[k][v - first] = f[k];
+      }
+      weigh(weights, x, first, last, out);
     }
   });
   return out;
@@ -110,25 +181,15 @@ NormalisedFactors normalise_factors(const EnvironmentFields& fields, std::size_t
 std::array<VertexRow, kRustTypeCount> compute_tendencies(const NormalisedFactors& factors,
                                                          const TendencyWeights& weights) {
   const std::size_t n = factors.factor[0].size();
-  for (const auto& row : weights)
-    for (double w : row)
-      if (!std::isfinite(w)) throw InvalidInput("tendency weights must be finite");
+  check_weights(weights);
   for (const auto& x : factors.factor)
     if (x.size() != n) throw InvalidInput("tendency factors differ in length");
   std::array<VertexRow, kRustTypeCount> out;
   for (auto& t : out) t.resize(n);
   parallel_blocks(n, kGrain, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t type = 0; type < kRustTypeCount; ++type) {
-      float* t = out[type].data();
-      std::fill(t + begin, t + end, 0.f);
-      // Summed factor by factor in Table 2's column order, as one pass over all vertices would.
-      for (std::size_t factor = 0; factor < kFactorCount; ++factor) {
-        const float w = static_cast<float>(weights[type][factor]);
-        if (w == 0.f) continue;
-        const float* x = factors.factor[factor].data();
-        for (std::size_t v = begin; v < end; ++v) t[v] += w * x[v];
-      }
-    }
+    const float* x[kFactorCount];
+    for (std::size_t k = 0; k < kFactorCount; ++k) x[k] = factors.factor[k].data() + begin;
+    weigh(weights, x, begin, end, out);
   });
   return out;
 }

@@ -45,4 +45,9 @@ NormalisedFactors normalise_factors(const EnvironmentFields& fields, std::size_t
 std::array<VertexRow, kRustTypeCount> compute_tendencies(const NormalisedFactors& factors,
                                                          const TendencyWeights& weights);
 
+// The same as compute_tendencies(normalise_factors(fields, current_row), weights), bit for bit,
+// without the factor rows in between.
+std::array<VertexRow, kRustTypeCount> tendencies(const EnvironmentFields& fields, std::size_t current_row,
+                                                 const TendencyWeights& weights);
+
 }  // namespace corrode

@@ -4,6 +4,7 @@
 #include <tbb/global_control.h>
 
 #include <cmath>
+#include <limits>
 
 #include "core/util/errors.h"
 
@@ -89,9 +90,42 @@ TEST(Tendency, SameOnOneThreadAsOnMany) {
     f.current[0][v] = std::sin(9 * x);
   }
   const auto many = compute_tendencies(normalise_factors(f, 0), table2_weights());
+  const auto fused_many = tendencies(f, 0, table2_weights());
   tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
   const auto serial = compute_tendencies(normalise_factors(f, 0), table2_weights());
   EXPECT_EQ(many, serial);
+  EXPECT_EQ(fused_many, serial);
+  EXPECT_EQ(tendencies(f, 0, table2_weights()), serial);
+}
+
+TEST(Tendency, WithoutFactorRowsTheSameBitsForEveryCurrentAndWeights) {
+  // A length no slice or block divides, two currents, and weights with zeros and negatives.
+  const std::size_t n = 40123;
+  EnvironmentFields f;
+  for (auto* field : {&f.curvature_max, &f.curvature_gaussian, &f.accessibility, &f.orientation, &f.salt})
+    field->resize(n);
+  f.current.assign(2, VertexRow(n));
+  for (std::size_t v = 0; v < n; ++v) {
+    const float x = static_cast<float>(v) / n;
+    f.curvature_max[v] = std::tan(3 * x - 1.5f);
+    f.curvature_gaussian[v] = -std::sin(33 * x);
+    f.accessibility[v] = x * x;
+    f.orientation[v] = std::cos(5 * x);
+    f.salt[v] = 1 - x;
+    f.current[0][v] = 2 * x - 0.3f;
+    f.current[1][v] = -3 * std::sin(7 * x);
+  }
+  TendencyWeights weights = table2_weights();
+  weights[2][4] = 0;
+  weights[5][1] = -0.75;
+  for (std::size_t current = 0; current < 2; ++current) {
+    EXPECT_EQ(tendencies(f, current, weights), compute_tendencies(normalise_factors(f, current), weights)) << current;
+    EXPECT_EQ(tendencies(f, current, table2_weights()),
+              compute_tendencies(normalise_factors(f, current), table2_weights())) << current;
+  }
+  EXPECT_THROW(tendencies(f, 2, weights), InvalidInput);
+  weights[0][0] = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(tendencies(f, 0, weights), InvalidInput);
 }
 
 }  // namespace

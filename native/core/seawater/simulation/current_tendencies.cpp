@@ -20,7 +20,7 @@ CurrentTendencies::CurrentTendencies(const SurfaceMesh& mesh, const SurfaceGraph
   else
     per_node_.resize(count_);
   for (std::size_t c = 0; c < count_; ++c) {
-    auto per_vertex = compute_tendencies(normalise_factors(fields, c), weights);
+    auto per_vertex = tendencies(fields, c, weights);
     if (form == Form::PerVertex) {
       per_vertex_[c] = std::move(per_vertex);
     } else {
