@@ -213,8 +213,10 @@ SeawaterResult simulate_seawater(const SurfaceMesh& mesh, const std::vector<Surf
     const std::size_t n = graph.node_count();
     std::array<std::vector<std::uint8_t>, seawater::kLayerCount> rusted;
     std::array<std::vector<std::uint8_t>, seawater::kLayerCount> layer_type;  // which type holds the layer
-    for (auto& r : rusted) r.assign(n, 0);
-    for (auto& r : layer_type) r.assign(n, 0);
+    // resize, which zero-fills these empty rows as assign(n, 0) would: g++ 14 at -O3 misreads the
+    // latter's length as unbounded (-Wstringop-overflow).
+    for (auto& r : rusted) r.resize(n);
+    for (auto& r : layer_type) r.resize(n);
     std::vector<int> first_rusted(n, -1);
     TypeArrays tendency;
     std::array<std::size_t, kRustTypeCount> rusted_count{};
