@@ -384,33 +384,31 @@ Replay replay_current_shared(const SurfaceMesh& mesh, const RayScene& scene, con
       field[v] = own_still[v] + own_lit[v];
       const ConeSampler::Vertex sampler = cone.at(v);
       const int k = plan.factor[v];
-      {
-        // The borrowed samples in sample order (the stage's order of rays), each weighed by
-        // the cosine at its cell's centre. The stage sums them by subsets (the same terms).
-        for (int s = 0; s < count; ++s) {
-          if (s % k == plan.own_sample(v, 0)) continue;
-          double weight;
-          const double c = dot(cone.centre(s, weight), normal);
-          const std::uint64_t bit = std::uint64_t{1} << s;
-          int seen = 0, shone = 0;
-          for (std::uint32_t u : mesh.vertex_neighbours(v)) {
-            seen += (traced[u] & bit) != 0;
-            shone += (open[u] & bit) != 0;
+      // The borrowed samples in sample order (the stage's order of rays), each weighed by
+      // the cosine at its cell's centre. The stage sums them by subsets (the same terms).
+      for (int s = 0; s < count; ++s) {
+        if (s % k == plan.own_sample(v, 0)) continue;
+        double weight;
+        const double c = dot(cone.centre(s, weight), normal);
+        const std::uint64_t bit = std::uint64_t{1} << s;
+        int seen = 0, shone = 0;
+        for (std::uint32_t u : mesh.vertex_neighbours(v)) {
+          seen += (traced[u] & bit) != 0;
+          shone += (open[u] & bit) != 0;
+        }
+        if (c <= 0) {
+          field[v] += weight * current.intensity * c;
+        } else if (seen > 0) {
+          field[v] += weight * current.intensity * c * (static_cast<double>(shone) / seen);
+        } else {
+          const Vec3 d = sampler.direction(s, weight);  // v's own sample
+          const double own_c = dot(d, normal);
+          if (own_c <= 0) {
+            field[v] += weight * current.intensity * own_c;
+            continue;
           }
-          if (c <= 0) {
-            field[v] += weight * current.intensity * c;
-          } else if (seen > 0) {
-            field[v] += weight * current.intensity * c * (static_cast<double>(shone) / seen);
-          } else {
-            const Vec3 d = sampler.direction(s, weight);  // v's own sample
-            const double own_c = dot(d, normal);
-            if (own_c <= 0) {
-              field[v] += weight * current.intensity * own_c;
-              continue;
-            }
-            fill.push(mesh.position(v) + normal * eps, d, far);
-            fill_of.emplace_back(static_cast<std::uint32_t>(v), weight * current.intensity * own_c);
-          }
+          fill.push(mesh.position(v) + normal * eps, d, far);
+          fill_of.emplace_back(static_cast<std::uint32_t>(v), weight * current.intensity * own_c);
         }
       }
     }

@@ -120,10 +120,10 @@ double sphere_bound_through(const Vec3& p, const Vec3& n, const Vec3& x) {
 }
 
 VertexRow compute_accessibility(const SurfaceMesh& mesh, const RayScene& scene,
-                                         double max_radius, int rays, std::uint64_t seed,
-                                         Progress::Span progress,
-                                         std::span<const std::uint32_t> visit_order_given,
-                                         const RaySharing* sharing) {
+                                double max_radius, int rays, std::uint64_t seed,
+                                Progress::Span progress,
+                                std::span<const std::uint32_t> visit_order_given,
+                                const RaySharing* sharing) {
   if (!std::isfinite(max_radius) || max_radius < 0)
     throw InvalidInput("accessibility: max_radius must be finite and >= 0, got " +
                        std::to_string(max_radius));

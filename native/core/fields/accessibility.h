@@ -24,10 +24,10 @@ namespace corrode {
 // vertices of dense regions trace a class of their samples and take their ring's hits for the
 // rest; without one, or with more than kMaxSharedSamples rays, every vertex traces them all.
 VertexRow compute_accessibility(const SurfaceMesh& mesh, const RayScene& scene,
-                                         double max_radius, int rays, std::uint64_t seed,
-                                         Progress::Span progress,
-                                         std::span<const std::uint32_t> visit_order = {},
-                                         const RaySharing* sharing = nullptr);
+                                double max_radius, int rays, std::uint64_t seed,
+                                Progress::Span progress,
+                                std::span<const std::uint32_t> visit_order = {},
+                                const RaySharing* sharing = nullptr);
 
 // --- the pieces of one vertex's query (shared with the benchmark's replay of the same rays) ---
 

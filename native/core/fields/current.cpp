@@ -30,10 +30,10 @@ bool finite(const Vec3& v) {
 }  // namespace
 
 VertexRow compute_current(const SurfaceMesh& mesh, const RayScene& scene,
-                                   const Current& current, int samples, std::uint64_t seed,
-                                   Progress::Span progress,
-                                   std::span<const std::uint32_t> visit_order_given,
-                                   const RaySharing* sharing) {
+                          const Current& current, int samples, std::uint64_t seed,
+                          Progress::Span progress,
+                          std::span<const std::uint32_t> visit_order_given,
+                          const RaySharing* sharing) {
   if (!finite(current.direction) || length_squared(current.direction) == 0)
     throw InvalidInput("current: direction must be finite and nonzero");
   if (!std::isfinite(current.intensity) || current.intensity < 0)

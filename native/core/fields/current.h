@@ -23,9 +23,9 @@ namespace corrode {
 // regions trace a class of the samples and take the rest's visibility from their ring; without
 // one, or with more than kMaxSharedSamples samples, every vertex traces them all.
 VertexRow compute_current(const SurfaceMesh& mesh, const RayScene& scene,
-                                   const Current& current, int samples, std::uint64_t seed,
-                                   Progress::Span progress,
-                                   std::span<const std::uint32_t> visit_order = {},
-                                   const RaySharing* sharing = nullptr);
+                          const Current& current, int samples, std::uint64_t seed,
+                          Progress::Span progress,
+                          std::span<const std::uint32_t> visit_order = {},
+                          const RaySharing* sharing = nullptr);
 
 }  // namespace corrode

@@ -93,7 +93,7 @@ double SolidNoise::fractal(const Vec3& p) const {
 }
 
 VertexRow compute_salt(const SurfaceMesh& mesh, double scale, std::uint64_t seed,
-                                Progress::Span progress) {
+                       Progress::Span progress) {
   if (!(scale > 0) || !std::isfinite(scale))
     throw InvalidInput("salt scale must be a positive number of metres, got " + std::to_string(scale));
   const SolidNoise noise(seed);

@@ -30,6 +30,6 @@ class SolidNoise {
 
 // Salt per vertex in [0, 1]: fractal noise at position / scale, mapped from [-1, 1].
 VertexRow compute_salt(const SurfaceMesh& mesh, double scale, std::uint64_t seed,
-                                Progress::Span progress);
+                       Progress::Span progress);
 
 }  // namespace corrode

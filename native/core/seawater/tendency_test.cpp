@@ -73,13 +73,19 @@ TEST(Tendency, FactorsOfDifferentLengthsAreRefused) {
   EXPECT_THROW(compute_tendencies(factors, table2_weights()), InvalidInput);
 }
 
-TEST(Tendency, SameOnOneThreadAsOnMany) {
-  // Enough vertices for several parallel blocks, each field varied along them.
-  const std::size_t n = 100000;
+// Fields of n vertices and `currents` current rows, each row to be filled by the test.
+EnvironmentFields fields_of(std::size_t n, std::size_t currents) {
   EnvironmentFields f;
   for (auto* field : {&f.curvature_max, &f.curvature_gaussian, &f.accessibility, &f.orientation, &f.salt})
     field->resize(n);
-  f.current.assign(1, VertexRow(n));
+  f.current.assign(currents, VertexRow(n));
+  return f;
+}
+
+TEST(Tendency, SameOnOneThreadAsOnMany) {
+  // Enough vertices for several parallel blocks, each field varied along them.
+  const std::size_t n = 100000;
+  EnvironmentFields f = fields_of(n, 1);
   for (std::size_t v = 0; v < n; ++v) {
     const float x = static_cast<float>(v) / n;
     f.curvature_max[v] = std::sin(40 * x) * 3;
@@ -101,10 +107,7 @@ TEST(Tendency, SameOnOneThreadAsOnMany) {
 TEST(Tendency, WithoutFactorRowsTheSameBitsForEveryCurrentAndWeights) {
   // A length no slice or block divides, two currents, and weights with zeros and negatives.
   const std::size_t n = 40123;
-  EnvironmentFields f;
-  for (auto* field : {&f.curvature_max, &f.curvature_gaussian, &f.accessibility, &f.orientation, &f.salt})
-    field->resize(n);
-  f.current.assign(2, VertexRow(n));
+  EnvironmentFields f = fields_of(n, 2);
   for (std::size_t v = 0; v < n; ++v) {
     const float x = static_cast<float>(v) / n;
     f.curvature_max[v] = std::tan(3 * x - 1.5f);
