@@ -12,6 +12,8 @@
 
 #include "core/rays/embree_compat.h"
 #include "core/util/errors.h"
+#include "core/util/large_buffer.h"
+#include "core/util/parallel.h"
 
 namespace corrode {
 
@@ -217,50 +219,61 @@ void intersect_single(RTCScene scene, std::size_t count, const Vec3* o, const Ve
   }
 }
 
-// The float copies Embree holds of one mesh: the point query callback reads its triangles here.
-// The scene keeps the geometry, and so these buffers, alive until it is released.
+// The float copies Embree reads of one mesh, held by the scene until Embree is done with them:
+// the point query callback reads its triangles here too. Allocated as large buffers and filled
+// in parallel: Embree's own buffers come from the heap, which maps blocks this large afresh on
+// 4 KiB pages, and filling them took a tenth of a 4M-triangle build (serial, a page fault every
+// 4 KiB). Triangle indices stay aligned with the mesh's; degenerate triangles have zero area
+// and are never hit.
 struct MeshBuffers {
-  const float* vertices = nullptr;   // 3 per vertex
-  const unsigned* indices = nullptr; // 3 per triangle
+  LargeVector<float> vertices;    // 3 per vertex, then padding
+  LargeVector<unsigned> indices;  // 3 per triangle
 };
 
-// Adds one mesh as triangle geometry `id`, copying positions to float. Embree pads buffers it
-// allocates itself so the last vertex can be read with a 16-byte load (blender-notes,
-// "Embree 3 -> 4"). Triangle indices stay aligned with the mesh's; degenerate triangles have
-// zero area and are never hit.
-MeshBuffers attach_mesh(RTCDevice device, RTCScene scene, const SurfaceMesh& mesh, unsigned id) {
+// Embree reads the last vertex with a 16-byte load (blender-notes, "Embree 3 -> 4"): one float
+// of padding past it.
+constexpr std::size_t kVertexPadding = 1;
+constexpr std::size_t kCopyGrain = std::size_t{1} << 14;
+
+MeshBuffers float_copies(const SurfaceMesh& mesh) {
+  MeshBuffers m;
+  m.vertices.resize(3 * mesh.vertex_count() + kVertexPadding);
+  m.indices.resize(3 * mesh.triangle_count());
+  m.vertices.back() = 0;
+  parallel_blocks(mesh.vertex_count(), kCopyGrain, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t v = begin; v != end; ++v) {
+      const Vec3& p = mesh.position(v);
+      for (int k = 0; k < 3; ++k) m.vertices[3 * v + k] = static_cast<float>(p[k]);
+    }
+  });
+  parallel_blocks(mesh.triangle_count(), kCopyGrain, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t t = begin; t != end; ++t) {
+      const Triangle& tri = mesh.triangle(t);
+      for (int k = 0; k < 3; ++k) m.indices[3 * t + k] = tri[k];
+    }
+  });
+  return m;
+}
+
+// Adds one mesh, through its float copies, as triangle geometry `id`.
+void attach_mesh(RTCDevice device, RTCScene scene, const SurfaceMesh& mesh, const MeshBuffers& m,
+                 unsigned id) {
   RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
   check("geometry creation");
   struct Release {
     RTCGeometry g;
     ~Release() { rtcReleaseGeometry(g); }
   } release{geometry};
-
-  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
-      geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float),
-      mesh.vertex_count()));
-  check("vertex buffer allocation");
-  if (!vertices) throw std::bad_alloc();
-  for (std::size_t v = 0; v < mesh.vertex_count(); ++v) {
-    const Vec3& p = mesh.position(v);
-    vertices[3 * v + 0] = static_cast<float>(p.x);
-    vertices[3 * v + 1] = static_cast<float>(p.y);
-    vertices[3 * v + 2] = static_cast<float>(p.z);
-  }
-  auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
-      geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned),
-      mesh.triangle_count()));
-  check("index buffer allocation");
-  if (!indices) throw std::bad_alloc();
-  for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
-    const Triangle& tri = mesh.triangle(t);
-    for (int k = 0; k < 3; ++k) indices[3 * t + k] = tri[k];
-  }
+  rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                             m.vertices.data(), 0, 3 * sizeof(float), mesh.vertex_count());
+  check("vertex buffer");
+  rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                             m.indices.data(), 0, 3 * sizeof(unsigned), mesh.triangle_count());
+  check("index buffer");
   rtcCommitGeometry(geometry);
   check("geometry commit");
   rtcAttachGeometryByID(scene, geometry, id);
   check("geometry attachment");
-  return {vertices, indices};
 }
 
 // Closest point to p on triangle abc (Ericson, Real-Time Collision Detection, sect. 5.1.5):
@@ -312,7 +325,7 @@ struct ClosestQuery {
 };
 
 Vec3 vertex_at(const MeshBuffers& m, unsigned v) {
-  const float* x = m.vertices + 3 * static_cast<std::size_t>(v);
+  const float* x = m.vertices.data() + 3 * static_cast<std::size_t>(v);
   return {x[0], x[1], x[2]};
 }
 
@@ -321,7 +334,7 @@ Vec3 vertex_at(const MeshBuffers& m, unsigned v) {
 bool closest_point_callback(RTCPointQueryFunctionArguments* args) {
   auto& q = *static_cast<ClosestQuery*>(args->userPtr);
   const MeshBuffers& m = (*q.meshes)[args->geomID];
-  const unsigned* tri = m.indices + 3 * static_cast<std::size_t>(args->primID);
+  const unsigned* tri = m.indices.data() + 3 * static_cast<std::size_t>(args->primID);
   const Vec3 a = vertex_at(m, tri[0]), b = vertex_at(m, tri[1]), c = vertex_at(m, tri[2]);
   const double d2 = length_squared(closest_point_on_triangle(q.p, a, b, c) - q.p);
   const bool tie_won = d2 == q.best_squared &&
@@ -368,10 +381,13 @@ RayScene::RayScene(const SurfaceMesh& mesh, const std::vector<SurfaceMesh>& occl
   rtcSetSceneFlags(impl_->scene, RTC_SCENE_FLAG_ROBUST);
   rtcSetSceneBuildQuality(impl_->scene, RTC_BUILD_QUALITY_MEDIUM);
   check("scene setup");
-  impl_->meshes.push_back(attach_mesh(device, impl_->scene, mesh, 0));
-  for (std::size_t k = 0; k < occluders.size(); ++k)
-    impl_->meshes.push_back(
-        attach_mesh(device, impl_->scene, occluders[k], static_cast<unsigned>(k + 1)));
+  impl_->meshes.reserve(1 + occluders.size());
+  impl_->meshes.push_back(float_copies(mesh));
+  attach_mesh(device, impl_->scene, mesh, impl_->meshes.back(), 0);
+  for (std::size_t k = 0; k < occluders.size(); ++k) {
+    impl_->meshes.push_back(float_copies(occluders[k]));
+    attach_mesh(device, impl_->scene, occluders[k], impl_->meshes.back(), static_cast<unsigned>(k + 1));
+  }
   rtcCommitScene(impl_->scene);
   check("scene build");
 }
