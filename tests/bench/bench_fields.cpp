@@ -273,14 +273,15 @@ std::vector<Row> run_case(const Case& c, const std::set<std::string>& stages, bo
     Row r = row("currents (3)");
     const std::size_t k_count = settings.currents.size();
     std::vector<VertexRow> fields(k_count);
-    // The visiting order computed once for the three, as compute_environment_fields does.
+    std::vector<std::uint64_t> seeds;
+    for (std::size_t k = 0; k < k_count; ++k) seeds.push_back(settings.seed + k);
+    // The visiting order computed once for the three, and the three in one call, as
+    // compute_environment_fields does.
     auto stage = [&] {
       const LargeVector<std::uint32_t> visit = spatial_order(mesh);
       const RaySharing plan = stage_plan(visit);
-      for (std::size_t k = 0; k < k_count; ++k)
-        fields[k] = compute_current(mesh, *scene, settings.currents[k], settings.current_samples,
-                                    settings.seed + k, span("current"), visit,
-                                    share_rays ? &plan : nullptr);
+      fields = compute_currents(mesh, *scene, settings.currents, settings.current_samples, seeds,
+                                span("currents"), visit, share_rays ? &plan : nullptr);
     };
     const Seconds first = timed(stage);
     r.peak_rss = peak_rss();

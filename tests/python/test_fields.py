@@ -133,7 +133,7 @@ def test_progress_reports_stages_in_order_and_reaches_one():
     assert fractions == sorted(fractions)
     assert fractions[-1] == pytest.approx(1.0)
     stages = [s for _, s in seen]
-    for stage in ("curvature", "accessibility", "current 1", "salt"):
+    for stage in ("curvature", "accessibility", "currents", "salt"):
         assert stage in stages
 
 

@@ -1,6 +1,7 @@
 #include "core/fields/current.h"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <limits>
@@ -27,13 +28,7 @@ bool finite(const Vec3& v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
 
-}  // namespace
-
-VertexRow compute_current(const SurfaceMesh& mesh, const RayScene& scene,
-                          const Current& current, int samples, std::uint64_t seed,
-                          Progress::Span progress,
-                          std::span<const std::uint32_t> visit_order_given,
-                          const RaySharing* sharing) {
+void validate(const Current& current, int samples) {
   if (!finite(current.direction) || length_squared(current.direction) == 0)
     throw InvalidInput("current: direction must be finite and nonzero");
   if (!std::isfinite(current.intensity) || current.intensity < 0)
@@ -44,25 +39,38 @@ VertexRow compute_current(const SurfaceMesh& mesh, const RayScene& scene,
                        std::to_string(current.spread_degrees));
   if (samples < 1)
     throw InvalidInput("current: samples must be >= 1, got " + std::to_string(samples));
-  if (sharing && sharing->factor.size() != mesh.vertex_count())
-    throw InvalidInput("current: the ray sharing plan is for another mesh");
+}
 
-  // D_i point from P towards the disk the water comes from: upstream, against the flow.
-  const Vec3 axis = -normalized(current.direction);
-  const double cos_max = std::cos(current.spread_degrees * std::numbers::pi / 180.0);
-  const int count = current.spread_degrees == 0 ? 1 : samples;  // a point light: one direction
-  const double intensity = current.intensity;
+// One current's disk of directions, the same for every vertex.
+struct Disk {
+  Disk(const Current& current, int samples, std::uint64_t seed)
+      // D_i point from P towards the disk the water comes from: upstream, against the flow.
+      : axis(-normalized(current.direction)),
+        cos_max(std::cos(current.spread_degrees * std::numbers::pi / 180.0)),
+        count(current.spread_degrees == 0 ? 1 : samples),  // a point light: one direction
+        intensity(current.intensity),
+        sin_max(std::sqrt(std::max(0.0, 1.0 - cos_max * cos_max))),
+        mean_cos((1.0 + cos_max) / 2.0),
+        cone(axis, cos_max, count, seed) {}
   // When the whole disk lies behind the surface (angle(N, D0) >= 90 deg + theta_max), S = 1 for
   // every direction and F has the closed form I (N . D0) (1 + cos theta_max) / 2: the mean of
   // D . N over the disk, exact where the samples would only estimate it.
-  const double sin_max = std::sqrt(std::max(0.0, 1.0 - cos_max * cos_max));
-  const double mean_cos = (1.0 + cos_max) / 2.0;
+  bool behind(const Vec3& normal) const { return dot(axis, normal) <= -sin_max; }
+  double behind_field(const Vec3& normal) const { return intensity * dot(axis, normal) * mean_cos; }
+
+  Vec3 axis;
+  double cos_max;
+  int count;
+  double intensity, sin_max, mean_cos;
+  ConeSampler cone;
+};
+
+// Every sample of every vertex traced (no sharing plan, or more samples than plans share).
+VertexRow trace_every_sample(const SurfaceMesh& mesh, const RayScene& scene, const Disk& disk,
+                             std::span<const std::uint32_t> order, Progress::Span progress) {
   const double eps = ray_epsilon(mesh);
   const float tnear = static_cast<float>(eps);
-
-  LargeVector<std::uint32_t> order_storage;
-  const std::span<const std::uint32_t> order = visit_order(mesh, visit_order_given, order_storage);
-  const ConeSampler cone(axis, cos_max, count, seed);
+  const int count = disk.count;
   VertexRow result(mesh.vertex_count(), 0.0f);
   // Few chunks: each ends in a join where threads wait for the slowest's last vertices, which
   // at 1k vertices per chunk cost a tenth of the stage on 10k-100k triangle meshes.
@@ -80,12 +88,11 @@ VertexRow compute_current(const SurfaceMesh& mesh, const RayScene& scene,
   const auto at_vertex = [&](std::size_t v, ShadowBlock& b) {
     const Vec3& n = mesh.vertex_normal(v);
     if (length_squared(n) == 0) return;  // isolated vertex: D . N = 0 for every sample
-    const double facing = dot(axis, n);
-    if (facing <= -sin_max) {
-      result[v] = static_cast<float>(intensity * facing * mean_cos);
+    if (disk.behind(n)) {
+      result[v] = static_cast<float>(disk.behind_field(n));
       return;
     }
-    const ConeSampler::Vertex sampler = cone.at(v);
+    const ConeSampler::Vertex sampler = disk.cone.at(v);
     std::fill(b.origins, b.origins + kBlock, mesh.position(v) + n * eps);
     // F = sum_i w_i I_f (D_i . N) S(D_i, P), seed 000 sect. 4.1; S = 1 when P faces away, so
     // those samples count negative (still water) without a shadow ray.
@@ -105,181 +112,242 @@ VertexRow compute_current(const SurfaceMesh& mesh, const RayScene& scene,
         const Vec3& d = b.samples[k];
         const double c = dot(d, n);
         if (c <= 0) {
-          field += b.weights[k] * intensity * c;
+          field += b.weights[k] * disk.intensity * c;
           continue;
         }
         b.directions[m] = d;
-        b.weighted[m] = b.weights[k] * intensity * c;
+        b.weighted[m] = b.weights[k] * disk.intensity * c;
         if (++m == kBlock) flush();
       }
     }
     if (m > 0) flush();
     result[v] = static_cast<float>(field);
   };
-  if (!sharing || !sharing->active() || count > kMaxSharedSamples) {
-    parallel_ranges_reporting(
-        mesh.vertex_count(), progress,
-        [&](std::size_t begin, std::size_t end) {
-          ShadowBlock block;
-          std::fill(block.tfar, block.tfar + kBlock, std::numeric_limits<float>::infinity());
-          for (std::size_t i = begin; i != end; ++i) at_vertex(order[i], block);
-        },
-        chunks);
-    return result;
+  parallel_ranges_reporting(
+      mesh.vertex_count(), progress,
+      [&](std::size_t begin, std::size_t end) {
+        ShadowBlock block;
+        std::fill(block.tfar, block.tfar + kBlock, std::numeric_limits<float>::infinity());
+        for (std::size_t i = begin; i != end; ++i) at_vertex(order[i], block);
+      },
+      chunks);
+  return result;
+}
+
+// What the second pass of shared rays needs of a disk: its samples' cell centres C_s, weighed by
+// w_s I, and sums of those over subsets.
+struct BorrowedSamples {
+  explicit BorrowedSamples(const Disk& disk) : count(disk.count), nibbles((disk.count + 3) / 4) {
+    for (int s = 0; s < count; ++s) {
+      double weight;
+      centres[s] = disk.cone.centre(s, weight);
+      centre_terms[s] = weight * disk.intensity;
+    }
+    // A borrowed sample that the ring saw lit, or that faces away (still water), adds its term
+    // times the cosine, w_s I (C_s . N): a set of them adds (sum w_s I C_s) . N. The sums over
+    // every subset of each four samples, so that any set costs one lookup per four samples.
+    for (int q = 0; q < nibbles; ++q)
+      for (int m = 0; m < 16; ++m) {
+        Vec3 sum{0, 0, 0};
+        for (int b = 0; b < 4; ++b)
+          if ((m >> b & 1) != 0 && 4 * q + b < count) sum = sum + centres[4 * q + b] * centre_terms[4 * q + b];
+        subset_sums[q][m] = sum;
+      }
+    all = count == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << count) - 1;
+    for (int k = 1; k <= 4; ++k)
+      for (int s = 0; s < count; ++s) class_bits[k][s % k] |= std::uint64_t{1} << s;
+  }
+  Vec3 weighted_sum(std::uint64_t set) const {
+    Vec3 sum{0, 0, 0};
+    for (int q = 0; q < nibbles; ++q) sum = sum + subset_sums[q][(set >> (4 * q)) & 15];
+    return sum;
   }
 
-  // Shared rays (ray_sharing.h). A vertex traces a few rays of its own there, so the rays of a
-  // group of vertices consecutive in the visiting order go to Embree together, keeping its
-  // packets full; fixed groups, so which rays share a packet does not depend on the threads.
-  const RaySharing& plan = *sharing;
+  int count, nibbles;
+  Vec3 centres[kMaxSharedSamples];
+  double centre_terms[kMaxSharedSamples];  // weight times intensity
+  Vec3 subset_sums[kMaxSharedSamples / 4][16];
+  std::uint64_t all;                   // the samples [0, count)
+  std::uint64_t class_bits[5][4] = {};  // those of class c of k, for each k a plan gives (1 to 4)
+};
+
+// A current's rays of a group waiting for a scene call, each with the vertex (slot in the
+// visiting order) and sample it belongs to and its weighted term.
+struct GroupRays {
+  Vec3 origins[kBlock], directions[kBlock];
+  float tfar[kBlock];
+  bool occluded[kBlock];
+  std::size_t slot[kBlock];
+  int sample[kBlock];
+  double weighted[kBlock];
+  int m = 0;
+  GroupRays() { std::fill(tfar, tfar + kBlock, std::numeric_limits<float>::infinity()); }
+  void push(const Vec3& origin, const Vec3& direction, std::size_t i, int s, double term) {
+    origins[m] = origin;
+    directions[m] = direction;
+    slot[m] = i;
+    sample[m] = s;
+    weighted[m] = term;
+    ++m;
+  }
+  template <class OnResult>
+  void trace(const RayScene& scene, float tnear, OnResult&& on_result) {
+    scene.occluded(static_cast<std::size_t>(m), origins, directions, tnear, tfar, occluded);
+    for (int k = 0; k < m; ++k) on_result(k, !occluded[k]);
+    m = 0;
+  }
+};
+
+// A vertex's own samples of one current, after the first pass.
+struct OwnSamples {
+  std::uint64_t traced, open;  // bit s: sample s traced, and seeing the current
+  double still, lit;           // sums of the terms of own samples facing away, and traced and lit
+};
+
+// Shared rays (ray_sharing.h) for several currents in one sweep of the vertices: a vertex's
+// position, normal, ring and plan entry are read once for all of them (on a 1M-triangle torus
+// those reads missed the cache in each current's two passes). Each current keeps its own scene
+// calls, cut at the same vertices as when it runs alone, so each gets the same bits.
+// C currents at a time (1 to kMaxSweep), so that the per-current state sits in fixed arrays.
+constexpr std::size_t kMaxSweep = 4;
+
+template <std::size_t C>
+std::vector<VertexRow> share_rays(const SurfaceMesh& mesh, const RayScene& scene,
+                                  std::span<const Disk> disks, std::span<const std::uint32_t> order,
+                                  const RaySharing& plan, Progress::Span progress) {
   const std::size_t n = mesh.vertex_count();
+  constexpr std::size_t currents = C;
+  const double eps = ray_epsilon(mesh);
+  const float tnear = static_cast<float>(eps);
+  // A vertex traces a few rays of its own here, so the rays of a group of vertices consecutive
+  // in the visiting order go to Embree together, keeping its packets full; fixed groups, so
+  // which rays share a packet does not depend on the threads.
   const std::size_t groups = (n + kGroup - 1) / kGroup;
   const std::size_t group_chunks = progress_chunks(groups, kRayVerticesPerChunk / kGroup);
-  const auto faces_away = [&](const Vec3& normal) {
-    return length_squared(normal) == 0 || dot(axis, normal) <= -sin_max;
-  };
-  // Rays of the group waiting for a scene call, each with the vertex (slot in the group) and
-  // sample it belongs to and its weighted term.
-  struct GroupRays {
-    Vec3 origins[kBlock], directions[kBlock];
-    float tfar[kBlock];
-    bool occluded[kBlock];
-    int slot[kBlock], sample[kBlock];
-    double weighted[kBlock];
-    int m = 0;
-    GroupRays() { std::fill(tfar, tfar + kBlock, std::numeric_limits<float>::infinity()); }
-  };
-  const auto trace = [&](GroupRays& g, auto&& on_result) {
-    scene.occluded(static_cast<std::size_t>(g.m), g.origins, g.directions, tnear, g.tfar, g.occluded);
-    for (int k = 0; k < g.m; ++k) on_result(k, !g.occluded[k]);
-    g.m = 0;
+  const auto faces_away = [](const Disk& disk, const Vec3& normal) {
+    return length_squared(normal) == 0 || disk.behind(normal);
   };
 
   // First pass: each vertex takes its own class of samples: those facing away from its surface
   // count at once (still water), the others are traced; it keeps which it traced, which saw the
   // current, and the two sums of its own samples' terms (each in sample order).
-  // One block, untouched until the first pass writes each vertex's entry on the thread that
-  // traces it (on huge pages: fresh 4 KiB pages cost more than the work on a virtual machine).
-  struct OwnSamples {
-    std::uint64_t traced, open;  // bit s: sample s traced, and seeing the current
-    double still, lit;           // sums of the terms of own samples facing away, and traced and lit
-  };
-  LargeVector<OwnSamples> own_samples(n);
+  // One block, the currents of a vertex side by side, untouched until the first pass writes
+  // each vertex's entries on the thread that traces it (on huge pages: fresh 4 KiB pages cost
+  // more than the work on a virtual machine).
+  LargeVector<OwnSamples> own_samples(n * currents);
   parallel_ranges_reporting(
       groups, progress.head(0.5),
       [&](std::size_t begin, std::size_t end) {
-        GroupRays g;
+        std::array<GroupRays, C> rays;
         Vec3 directions[kSampleBatch];
         double weights[kSampleBatch];
-        const auto record = [&](int k, bool lit) {
-          OwnSamples& o = own_samples[order[g.slot[k]]];
-          o.traced |= std::uint64_t{1} << g.sample[k];
-          if (!lit) return;
-          o.open |= std::uint64_t{1} << g.sample[k];
-          o.lit += g.weighted[k];
+        const auto record = [&](std::size_t c, const GroupRays& g) {
+          return [&, c](int k, bool lit) {
+            OwnSamples& o = own_samples[order[g.slot[k]] * currents + c];
+            o.traced |= std::uint64_t{1} << g.sample[k];
+            if (!lit) return;
+            o.open |= std::uint64_t{1} << g.sample[k];
+            o.lit += g.weighted[k];
+          };
         };
+        const auto trace = [&](std::size_t c) { rays[c].trace(scene, tnear, record(c, rays[c])); };
         for (std::size_t i = begin * kGroup, stop = std::min(n, end * kGroup); i < stop; ++i) {
           const std::size_t v = order[i];
-          own_samples[v] = {0, 0, 0.0, 0.0};
           const Vec3& normal = mesh.vertex_normal(v);
-          if (faces_away(normal)) continue;
-          const ConeSampler::Vertex sampler = cone.at(v);
-          const Vec3 origin = mesh.position(v) + normal * eps;
-          const int own = plan.own_count(v, count), k = plan.factor[v];
-          for (int first = 0; first < own; first += kSampleBatch) {
-            const int batch = std::min(kSampleBatch, own - first);
-            const int s0 = plan.own_sample(v, first);
-            sampler.directions(s0, batch, directions, weights, k);
-            for (int j = 0; j < batch; ++j) {
-              const double c = dot(directions[j], normal);
-              const double weighted = weights[j] * intensity * c;
-              if (c <= 0) {
-                own_samples[v].still += weighted;
-                continue;
+          const int k = plan.factor[v];
+          Vec3 origin;
+          bool have_origin = false;
+          for (std::size_t c = 0; c < currents; ++c) {
+            const Disk& disk = disks[c];
+            OwnSamples& mine = own_samples[v * currents + c];
+            mine = {0, 0, 0.0, 0.0};
+            if (faces_away(disk, normal)) continue;
+            if (!have_origin) {
+              origin = mesh.position(v) + normal * eps;
+              have_origin = true;
+            }
+            const ConeSampler::Vertex sampler = disk.cone.at(v);
+            const int own = plan.own_count(v, disk.count);
+            for (int first = 0; first < own; first += kSampleBatch) {
+              const int batch = std::min(kSampleBatch, own - first);
+              const int s0 = plan.own_sample(v, first);
+              sampler.directions(s0, batch, directions, weights, k);
+              for (int j = 0; j < batch; ++j) {
+                const double cos = dot(directions[j], normal);
+                const double weighted = weights[j] * disk.intensity * cos;
+                if (cos <= 0) {
+                  mine.still += weighted;
+                  continue;
+                }
+                rays[c].push(origin, directions[j], i, s0 + j * k, weighted);
+                if (rays[c].m == kBlock) trace(c);
               }
-              g.origins[g.m] = origin;
-              g.directions[g.m] = directions[j];
-              g.slot[g.m] = static_cast<int>(i);
-              g.sample[g.m] = s0 + j * k;
-              g.weighted[g.m] = weighted;
-              if (++g.m == kBlock) trace(g, record);
             }
           }
-          if ((i + 1) % kGroup == 0 && g.m > 0) trace(g, record);
+          if ((i + 1) % kGroup == 0)
+            for (std::size_t c = 0; c < currents; ++c)
+              if (rays[c].m > 0) trace(c);
         }
-        if (g.m > 0) trace(g, record);
+        for (std::size_t c = 0; c < currents; ++c)
+          if (rays[c].m > 0) trace(c);
       },
       group_chunks);
+
   // Second pass: the other classes, each sample's visibility the mean of the ring's traced ones,
   // weighted by the cosine at its cell's centre C_s (the ring's rays sample the cell at their
   // own jitters, so v's own jittered directions would add nothing but their cost, a third of
   // the stage), else a ray of v's own (traced with the group's).
-  Vec3 centres[kMaxSharedSamples];
-  double centre_terms[kMaxSharedSamples];  // weight times intensity
-  for (int s = 0; s < count; ++s) {
-    double weight;
-    centres[s] = cone.centre(s, weight);
-    centre_terms[s] = weight * intensity;
-  }
-  // A borrowed sample that the ring saw lit, or that faces away (still water), adds its term
-  // times the cosine, w_s I (C_s . N): a set of them adds (sum w_s I C_s) . N. The sums over
-  // every subset of each four samples, so that any set costs one lookup per four samples.
-  const int nibbles = (count + 3) / 4;
-  Vec3 subset_sums[kMaxSharedSamples / 4][16];
-  for (int q = 0; q < nibbles; ++q)
-    for (int m = 0; m < 16; ++m) {
-      Vec3 sum{0, 0, 0};
-      for (int b = 0; b < 4; ++b)
-        if ((m >> b & 1) != 0 && 4 * q + b < count) sum = sum + centres[4 * q + b] * centre_terms[4 * q + b];
-      subset_sums[q][m] = sum;
-    }
-  const auto weighted_sum = [&](std::uint64_t set) {
-    Vec3 sum{0, 0, 0};
-    for (int q = 0; q < nibbles; ++q) sum = sum + subset_sums[q][(set >> (4 * q)) & 15];
-    return sum;
-  };
-  // The samples [0, count) of class c of k, for each k a plan can give (1 to 4).
-  const std::uint64_t all_samples = count == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << count) - 1;
-  std::uint64_t class_bits[5][4] = {};
-  for (int k = 1; k <= 4; ++k)
-    for (int s = 0; s < count; ++s) class_bits[k][s % k] |= std::uint64_t{1} << s;
+  std::vector<BorrowedSamples> borrowed_samples;
+  borrowed_samples.reserve(currents);
+  for (const Disk& disk : disks) borrowed_samples.emplace_back(disk);
+  std::vector<VertexRow> results(currents);
+  for (VertexRow& result : results) result.resize(n);
   parallel_ranges_reporting(
       groups, progress.tail(0.5),
       [&](std::size_t begin, std::size_t end) {
-        GroupRays g;
-        // Per vertex of the group: its sum over its own and borrowed samples, and apart from it (so that
-        // the order of the sum does not depend on when a block is traced) its rays of this pass.
-        double field[kGroup], filled[kGroup];
+        std::array<GroupRays, C> rays;
+        // Per current and vertex of the group: its sum over its own and borrowed samples, and
+        // apart from it (so that the order of the sum does not depend on when a block is
+        // traced) its rays of this pass.
+        double fields[C * kGroup], filled[C * kGroup];
         std::size_t group_first = 0;
-        const auto add = [&](int k, bool shone) {
-          if (shone) filled[g.slot[k] - group_first] += g.weighted[k];
+        const auto trace = [&](std::size_t c) {
+          GroupRays& g = rays[c];
+          g.trace(scene, tnear, [&](int k, bool shone) {
+            if (shone) filled[c * kGroup + (g.slot[k] - group_first)] += g.weighted[k];
+          });
         };
         for (std::size_t i = begin * kGroup, stop = std::min(n, end * kGroup); i < stop; ++i) {
           if (i % kGroup == 0) group_first = i;
           const std::size_t v = order[i];
-          double& f = field[i - group_first];
-          f = filled[i - group_first] = 0;
           const Vec3& normal = mesh.vertex_normal(v);
-          if (length_squared(normal) > 0 && dot(axis, normal) <= -sin_max) f = intensity * dot(axis, normal) * mean_cos;
-          if (!faces_away(normal)) {
-            const OwnSamples& mine_so_far = own_samples[v];
-            const int k = plan.factor[v];
-            const std::uint64_t borrowed = all_samples & ~class_bits[k][plan.own_sample(v, 0)];
+          const auto ring = mesh.vertex_neighbours(v);
+          const int k = plan.factor[v];
+          Vec3 origin;
+          bool have_origin = false;
+          for (std::size_t c = 0; c < currents; ++c) {
+            const Disk& disk = disks[c];
+            const BorrowedSamples& b = borrowed_samples[c];
+            double& f = fields[c * kGroup + (i - group_first)];
+            f = filled[c * kGroup + (i - group_first)] = 0;
+            if (length_squared(normal) > 0 && disk.behind(normal)) f = disk.behind_field(normal);
+            if (faces_away(disk, normal)) continue;
+            const OwnSamples& mine_so_far = own_samples[v * currents + c];
+            const std::uint64_t borrowed = b.all & ~b.class_bits[k][plan.own_sample(v, 0)];
             // Which samples some of the ring saw lit, and which some saw shadowed.
-            const auto ring = mesh.vertex_neighbours(v);
             std::uint64_t lit_any = 0, dark_any = 0;
             for (std::uint32_t u : ring) {
-              const OwnSamples& theirs = own_samples[u];
+              const OwnSamples& theirs = own_samples[u * currents + c];
               lit_any |= theirs.open;
               dark_any |= theirs.traced & ~theirs.open;
             }
             // Which samples face the surface at their cell's centre: all where the whole disk
             // is in front of it, else by the sign of each cosine.
-            std::uint64_t facing = all_samples;
-            if (!(dot(axis, normal) > sin_max)) {
+            std::uint64_t facing = b.all;
+            if (!(dot(disk.axis, normal) > disk.sin_max)) {
               facing = 0;
-              for (int s = 0; s < count; ++s)
-                facing |= static_cast<std::uint64_t>(dot(centres[s], normal) > 0) << s;
+              for (int s = 0; s < b.count; ++s)
+                facing |= static_cast<std::uint64_t>(dot(b.centres[s], normal) > 0) << s;
             }
             // Borrowed samples facing the surface that no one in the ring traced are v's own
             // jittered rays, as without sharing; where the ring disagrees, S is the ring's mean;
@@ -287,46 +355,121 @@ VertexRow compute_current(const SurfaceMesh& mesh, const RayScene& scene,
             const std::uint64_t own_rays = facing & borrowed & ~(lit_any | dark_any);
             const std::uint64_t split = facing & borrowed & lit_any & dark_any;
             const std::uint64_t whole = borrowed & ~own_rays & ~split & (~facing | lit_any);
-            double sum = mine_so_far.still + mine_so_far.lit + dot(weighted_sum(whole), normal);
+            double sum = mine_so_far.still + mine_so_far.lit + dot(b.weighted_sum(whole), normal);
             for (std::uint64_t bits = split; bits != 0; bits &= bits - 1) {
               const int s = std::countr_zero(bits);
               int seen = 0, shone = 0;
               for (std::uint32_t u : ring) {
-                seen += static_cast<int>((own_samples[u].traced >> s) & 1);
-                shone += static_cast<int>((own_samples[u].open >> s) & 1);
+                const OwnSamples& theirs = own_samples[u * currents + c];
+                seen += static_cast<int>((theirs.traced >> s) & 1);
+                shone += static_cast<int>((theirs.open >> s) & 1);
               }
-              sum += centre_terms[s] * dot(centres[s], normal) * (static_cast<double>(shone) / seen);
+              sum += b.centre_terms[s] * dot(b.centres[s], normal) * (static_cast<double>(shone) / seen);
             }
             if (own_rays != 0) {
-              const ConeSampler::Vertex sampler = cone.at(v);
-              const Vec3 origin = mesh.position(v) + normal * eps;
+              const ConeSampler::Vertex sampler = disk.cone.at(v);
+              if (!have_origin) {
+                origin = mesh.position(v) + normal * eps;
+                have_origin = true;
+              }
               for (std::uint64_t bits = own_rays; bits != 0; bits &= bits - 1) {
                 const int s = std::countr_zero(bits);
                 double weight;
                 const Vec3 d = sampler.direction(s, weight);
                 const double own_c = dot(d, normal);
                 if (own_c <= 0) {
-                  sum += weight * intensity * own_c;
+                  sum += weight * disk.intensity * own_c;
                   continue;
                 }
-                g.origins[g.m] = origin;
-                g.directions[g.m] = d;
-                g.slot[g.m] = static_cast<int>(i);
-                g.weighted[g.m] = weight * intensity * own_c;
-                if (++g.m == kBlock) trace(g, add);
+                rays[c].push(origin, d, i, s, weight * disk.intensity * own_c);
+                if (rays[c].m == kBlock) trace(c);
               }
             }
             f = sum;
           }
           if ((i + 1) % kGroup == 0 || i + 1 == stop) {
-            if (g.m > 0) trace(g, add);
-            for (std::size_t j = group_first; j <= i; ++j)
-              result[order[j]] = static_cast<float>(field[j - group_first] + filled[j - group_first]);
+            for (std::size_t c = 0; c < currents; ++c) {
+              if (rays[c].m > 0) trace(c);
+              for (std::size_t j = group_first; j <= i; ++j)
+                results[c][order[j]] = static_cast<float>(fields[c * kGroup + (j - group_first)] +
+                                                          filled[c * kGroup + (j - group_first)]);
+            }
           }
         }
       },
       group_chunks);
-  return result;
+  return results;
+}
+
+}  // namespace
+
+std::vector<VertexRow> compute_currents(const SurfaceMesh& mesh, const RayScene& scene,
+                                        std::span<const Current> currents, int samples,
+                                        std::span<const std::uint64_t> seeds, Progress::Span progress,
+                                        std::span<const std::uint32_t> visit_order_given,
+                                        const RaySharing* sharing) {
+  if (seeds.size() != currents.size())
+    throw InvalidInput("currents: " + std::to_string(seeds.size()) + " seeds for " +
+                       std::to_string(currents.size()) + " currents");
+  for (const Current& current : currents) validate(current, samples);
+  if (sharing && sharing->factor.size() != mesh.vertex_count())
+    throw InvalidInput("current: the ray sharing plan is for another mesh");
+
+  LargeVector<std::uint32_t> order_storage;
+  const std::span<const std::uint32_t> order = visit_order(mesh, visit_order_given, order_storage);
+  std::vector<Disk> disks;
+  disks.reserve(currents.size());
+  for (std::size_t k = 0; k < currents.size(); ++k) disks.emplace_back(currents[k], samples, seeds[k]);
+
+  // Which currents share rays (those with at most kMaxSharedSamples samples, where a plan is
+  // active); the rest trace every sample, one after the other. Progress by each one's share.
+  std::vector<std::size_t> shared, traced;
+  for (std::size_t k = 0; k < disks.size(); ++k)
+    (sharing && sharing->active() && disks[k].count <= kMaxSharedSamples ? shared : traced).push_back(k);
+  std::vector<VertexRow> results(currents.size());
+  const double share = 1.0 / static_cast<double>(std::max<std::size_t>(1, currents.size()));
+  double at = 0;
+  for (std::size_t k : traced) {
+    const Progress::Span part(progress.progress(), progress.begin() + (progress.end() - progress.begin()) * at,
+                              progress.begin() + (progress.end() - progress.begin()) * (at + share),
+                              progress.stage());
+    results[k] = trace_every_sample(mesh, scene, disks[k], order, part);
+    at += share;
+  }
+  if (!shared.empty()) {
+    std::vector<Disk> shared_disks;
+    shared_disks.reserve(shared.size());
+    for (std::size_t k : shared) shared_disks.push_back(disks[k]);
+    for (std::size_t first = 0; first < shared.size(); first += kMaxSweep) {
+      const std::size_t sweep = std::min(kMaxSweep, shared.size() - first);
+      const double end = at + share * static_cast<double>(sweep);
+      const Progress::Span part(progress.progress(), progress.begin() + (progress.end() - progress.begin()) * at,
+                                progress.begin() + (progress.end() - progress.begin()) * std::min(1.0, end),
+                                progress.stage());
+      const std::span<const Disk> batch(shared_disks.data() + first, sweep);
+      std::vector<VertexRow> rows;
+      switch (sweep) {
+        case 1: rows = share_rays<1>(mesh, scene, batch, order, *sharing, part); break;
+        case 2: rows = share_rays<2>(mesh, scene, batch, order, *sharing, part); break;
+        case 3: rows = share_rays<3>(mesh, scene, batch, order, *sharing, part); break;
+        default: rows = share_rays<4>(mesh, scene, batch, order, *sharing, part); break;
+      }
+      for (std::size_t j = 0; j < sweep; ++j) results[shared[first + j]] = std::move(rows[j]);
+      at = end;
+    }
+  }
+  return results;
+}
+
+VertexRow compute_current(const SurfaceMesh& mesh, const RayScene& scene,
+                          const Current& current, int samples, std::uint64_t seed,
+                          Progress::Span progress,
+                          std::span<const std::uint32_t> visit_order_given,
+                          const RaySharing* sharing) {
+  std::vector<VertexRow> rows = compute_currents(mesh, scene, std::span(&current, 1), samples,
+                                                 std::span(&seed, 1), progress, visit_order_given,
+                                                 sharing);
+  return std::move(rows.front());
 }
 
 }  // namespace corrode

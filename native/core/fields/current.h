@@ -28,4 +28,14 @@ VertexRow compute_current(const SurfaceMesh& mesh, const RayScene& scene,
                           std::span<const std::uint32_t> visit_order = {},
                           const RaySharing* sharing = nullptr);
 
+// The same for several currents at once, current k jittered from seeds[k] (one seed per
+// current, else InvalidInput): each row the same bits as compute_current of that current alone.
+// With a plan, the currents that share rays do so in one sweep of the mesh, reading each
+// vertex's data once for all of them.
+std::vector<VertexRow> compute_currents(const SurfaceMesh& mesh, const RayScene& scene,
+                                        std::span<const Current> currents, int samples,
+                                        std::span<const std::uint64_t> seeds, Progress::Span progress,
+                                        std::span<const std::uint32_t> visit_order = {},
+                                        const RaySharing* sharing = nullptr);
+
 }  // namespace corrode

@@ -9,7 +9,9 @@
 #include <span>
 #include <vector>
 
+#include "core/fields/ray_sharing.h"
 #include "core/mesh/shape_generators.h"
+#include "core/mesh/spatial_order.h"
 #include "core/util/errors.h"
 
 namespace corrode {
@@ -197,6 +199,34 @@ TEST(Current, DoesNotDependOnTheVisitingOrder) {
   EXPECT_EQ(spatial, run(index_order));
   EXPECT_EQ(spatial, run(reversed));
   EXPECT_THROW(run(std::span<const std::uint32_t>(index_order).first(3)), InvalidInput);
+}
+
+TEST(Current, SeveralAtOnceGiveEachOnesBitsAlone) {
+  // A torus dense enough that its plan shares rays, an occluder, and five currents:
+  // more than one sweep holds, one of them a point current (one direction, no disk).
+  const SurfaceMesh torus = shapes::torus(1.0, 0.35, 240, 96);
+  const std::vector<SurfaceMesh> occluders = {shapes::translated(shapes::icosphere(0.4, 2), {-1.5, 0, 0})};
+  const RayScene scene(torus, occluders);
+  const LargeVector<std::uint32_t> order = spatial_order(torus);
+  const RaySharing plan = plan_ray_sharing(torus, order, 0.05 * torus.bounding_diagonal());
+  ASSERT_TRUE(plan.active());
+  const std::vector<Current> currents = {{{1, 0.2, -0.3}, 1.0, 20.0}, {{0, 1, -0.2}, 0.8, 15.0},
+                                         {{-1, -1, 0.1}, 0.5, 25.0}, {{0, 0, -1}, 2.0, 0.0},
+                                         {{0.3, -1, 0.5}, 1.5, 40.0}};
+  const std::vector<std::uint64_t> seeds = {4, 5, 6, 7, 8};
+  Progress progress;
+  const Progress::Span span(progress, 0, 1, "currents");
+  for (const RaySharing* sharing : {static_cast<const RaySharing*>(nullptr), &plan}) {
+    const std::vector<VertexRow> together =
+        compute_currents(torus, scene, currents, 16, seeds, span, order, sharing);
+    ASSERT_EQ(together.size(), currents.size());
+    for (std::size_t k = 0; k < currents.size(); ++k)
+      EXPECT_EQ(together[k], compute_current(torus, scene, currents[k], 16, seeds[k], span, order, sharing))
+          << "current " << k << (sharing ? " with shared rays" : "");
+  }
+  EXPECT_THROW(compute_currents(torus, scene, currents, 16, std::span(seeds).first(4), span, order, &plan),
+               InvalidInput);
+  EXPECT_TRUE(compute_currents(torus, scene, {}, 16, {}, span, order, &plan).empty());
 }
 
 TEST(Current, RejectsAbsurdArguments) {

@@ -102,9 +102,14 @@ EnvironmentFields compute_environment_fields(const SurfaceMesh& mesh,
   // Progress shares by rough per-vertex cost: rays dominate, curvature and noise are cheap.
   std::vector<std::string> stages{"curvature", "accessibility"};
   std::vector<double> weights{2.0, static_cast<double>(settings.accessibility_rays)};
-  for (std::size_t k = 0; k < settings.currents.size(); ++k) {
-    stages.push_back("current " + std::to_string(k + 1));
-    weights.push_back(settings.currents[k].spread_degrees == 0 ? 1.0 : settings.current_samples);
+  // The currents in one stage: where they share rays they are computed in one sweep.
+  const bool any_current = !settings.currents.empty();
+  if (any_current) {
+    double current_weight = 0;
+    for (const Current& current : settings.currents)
+      current_weight += current.spread_degrees == 0 ? 1.0 : settings.current_samples;
+    stages.push_back("currents");
+    weights.push_back(current_weight);
   }
   stages.push_back("salt");
   weights.push_back(1.0);
@@ -146,12 +151,13 @@ EnvironmentFields compute_environment_fields(const SurfaceMesh& mesh,
   fields.accessibility = compute_accessibility(mesh, scene, fields.max_accessibility,
                                                settings.accessibility_rays, settings.seed, span(1),
                                                order, sharing);
-  for (std::size_t k = 0; k < settings.currents.size(); ++k) {
+  if (any_current) {
     // Each current jitters its samples independently of the others.
-    const std::uint64_t seed = hash_combine(settings.seed, kCurrentSeedStream, k);
-    fields.current.push_back(compute_current(mesh, scene, settings.currents[k],
-                                             settings.current_samples, seed, span(2 + k),
-                                             order, sharing));
+    std::vector<std::uint64_t> seeds;
+    for (std::size_t k = 0; k < settings.currents.size(); ++k)
+      seeds.push_back(hash_combine(settings.seed, kCurrentSeedStream, k));
+    fields.current = compute_currents(mesh, scene, settings.currents, settings.current_samples,
+                                      seeds, span(2), order, sharing);
   }
 
   fields.salt = compute_salt(mesh, fields.salt_scale, settings.seed, span(stages.size() - 1));

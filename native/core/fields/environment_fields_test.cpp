@@ -189,8 +189,8 @@ TEST(EnvironmentFields, ReportsNamedStagesInOrder) {
     return true;
   });
   compute_environment_fields(plane, {}, settings, progress);
-  EXPECT_EQ(stages, (std::vector<std::string>{"curvature", "accessibility", "current 1",
-                                               "current 2", "salt"}));
+  EXPECT_EQ(stages, (std::vector<std::string>{"curvature", "accessibility", "currents",
+                                               "salt"}));
   EXPECT_TRUE(monotonic);
   EXPECT_DOUBLE_EQ(last, 1.0);
 }
