@@ -23,6 +23,8 @@ constexpr int kBlock = 16;  // shadow rays per scene call, in packets within the
 // Vertices whose rays share scene calls where rays are shared: about 2 rays each on the bench's
 // 1M torus, so 8 fill two packets of 8.
 constexpr std::size_t kGroup = 8;
+// Vertices per progress chunk of a sweep of shared rays: their rays are few per vertex.
+constexpr std::size_t kSweepVerticesPerChunk = 8 * kRayVerticesPerChunk;
 
 bool finite(const Vec3& v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
@@ -223,7 +225,10 @@ std::vector<VertexRow> share_rays(const SurfaceMesh& mesh, const RayScene& scene
   // in the visiting order go to Embree together, keeping its packets full; fixed groups, so
   // which rays share a packet does not depend on the threads.
   const std::size_t groups = (n + kGroup - 1) / kGroup;
-  const std::size_t group_chunks = progress_chunks(groups, kRayVerticesPerChunk / kGroup);
+  // Each chunk ends in a join where the threads wait for the slowest's last groups: with a
+  // chunk per 8k vertices the joins cost 1.5 % of three currents on the 1M torus, which with
+  // 64k still reports some 8 times a pass.
+  const std::size_t group_chunks = progress_chunks(groups, kSweepVerticesPerChunk / kGroup);
   const auto faces_away = [](const Disk& disk, const Vec3& normal) {
     return length_squared(normal) == 0 || disk.behind(normal);
   };
