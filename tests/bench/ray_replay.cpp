@@ -22,6 +22,7 @@ namespace {
 constexpr int kAccessibilityBlock = 16;
 constexpr int kCurrentBlock = 16;
 constexpr std::size_t kCurrentGroup = 8;  // kGroup in current.cpp: vertices whose shared rays go together
+constexpr std::size_t kCurrentFillGroup = 64;  // kFillGroup: the same in the second pass
 constexpr std::size_t kRaysPerChunk = std::size_t{1} << 20;  // bounds the replay's memory
 
 // Time spent in body(i) for i in [0, n), run in parallel like the stages' loops.
@@ -373,9 +374,10 @@ Replay replay_current_shared(const SurfaceMesh& mesh, const RayScene& scene, con
   Rays fill;
   std::vector<Call> fill_calls;
   std::vector<std::pair<std::uint32_t, double>> fill_of;  // (vertex, weighted term)
-  for (std::size_t g = 0; g < groups; ++g) {
+  const std::size_t fill_groups = (n + kCurrentFillGroup - 1) / kCurrentFillGroup;
+  for (std::size_t g = 0; g < fill_groups; ++g) {
     const std::size_t group_start = fill.origins.size();
-    for (std::size_t i = g * kCurrentGroup; i < std::min(n, (g + 1) * kCurrentGroup); ++i) {
+    for (std::size_t i = g * kCurrentFillGroup; i < std::min(n, (g + 1) * kCurrentFillGroup); ++i) {
       const std::size_t v = order[i];
       const Vec3& normal = mesh.vertex_normal(v);
       if (length_squared(normal) > 0 && dot(axis, normal) <= -sin_max)

@@ -10,6 +10,7 @@
 
 #include "core/fields/ray_sampling.h"
 #include "core/fields/progress_chunks.h"
+#include "core/fields/visit_frame.h"
 #include "core/mesh/spatial_order.h"
 #include "core/util/errors.h"
 #include "core/util/large_buffer.h"
@@ -23,6 +24,8 @@ constexpr int kBlock = 16;  // shadow rays per scene call, in packets within the
 // Vertices whose rays share scene calls where rays are shared: about 2 rays each on the bench's
 // 1M torus, so 8 fill two packets of 8.
 constexpr std::size_t kGroup = 8;
+// The same for the rays of the second pass, a few per hundred vertices.
+constexpr std::size_t kFillGroup = 64;
 // Vertices per progress chunk of a sweep of shared rays: their rays are few per vertex.
 constexpr std::size_t kSweepVerticesPerChunk = 8 * kRayVerticesPerChunk;
 
@@ -207,20 +210,20 @@ struct OwnSamples {
 };
 
 // Shared rays (ray_sharing.h) for several currents in one sweep of the vertices: a vertex's
-// position, normal, ring and plan entry are read once for all of them (on a 1M-triangle torus
-// those reads missed the cache in each current's two passes). Each current keeps its own scene
-// calls, cut at the same vertices as when it runs alone, so each gets the same bits.
+// ray origin, normal, ring and plan entry are read once for all of them, from their copy in the
+// visiting order (visit_frame.h), and its own samples are kept at its place in that order. Each
+// current keeps its own scene calls, cut at the same vertices as when it runs alone, so each
+// gets the same bits.
 // C currents at a time (1 to kMaxSweep), so that the per-current state sits in fixed arrays.
 constexpr std::size_t kMaxSweep = 4;
 
 template <std::size_t C>
 std::vector<VertexRow> share_rays(const SurfaceMesh& mesh, const RayScene& scene,
                                   std::span<const Disk> disks, std::span<const std::uint32_t> order,
-                                  const RaySharing& plan, Progress::Span progress) {
+                                  const VisitFrame& frame, Progress::Span progress) {
   const std::size_t n = mesh.vertex_count();
   constexpr std::size_t currents = C;
-  const double eps = ray_epsilon(mesh);
-  const float tnear = static_cast<float>(eps);
+  const float tnear = static_cast<float>(ray_epsilon(mesh));
   // A vertex traces a few rays of its own here, so the rays of a group of vertices consecutive
   // in the visiting order go to Embree together, keeping its packets full; fixed groups, so
   // which rays share a packet does not depend on the threads.
@@ -239,7 +242,7 @@ std::vector<VertexRow> share_rays(const SurfaceMesh& mesh, const RayScene& scene
   // One block, the currents of a vertex side by side, untouched until the first pass writes
   // each vertex's entries on the thread that traces it (on huge pages: fresh 4 KiB pages cost
   // more than the work on a virtual machine).
-  LargeVector<OwnSamples> own_samples(n * currents);
+  LargeVector<OwnSamples> own_samples(n * currents);  // by position in the order
   parallel_ranges_reporting(
       groups, progress.head(0.5),
       [&](std::size_t begin, std::size_t end) {
@@ -248,7 +251,7 @@ std::vector<VertexRow> share_rays(const SurfaceMesh& mesh, const RayScene& scene
         double weights[kSampleBatch];
         const auto record = [&](std::size_t c, const GroupRays& g) {
           return [&, c](int k, bool lit) {
-            OwnSamples& o = own_samples[order[g.slot[k]] * currents + c];
+            OwnSamples& o = own_samples[g.slot[k] * currents + c];
             o.traced |= std::uint64_t{1} << g.sample[k];
             if (!lit) return;
             o.open |= std::uint64_t{1} << g.sample[k];
@@ -258,24 +261,24 @@ std::vector<VertexRow> share_rays(const SurfaceMesh& mesh, const RayScene& scene
         const auto trace = [&](std::size_t c) { rays[c].trace(scene, tnear, record(c, rays[c])); };
         for (std::size_t i = begin * kGroup, stop = std::min(n, end * kGroup); i < stop; ++i) {
           const std::size_t v = order[i];
-          const Vec3& normal = mesh.vertex_normal(v);
-          const int k = plan.factor[v];
+          const Vec3 normal = frame.normal(i);
+          const int k = frame.factor(i), own_class = frame.own_class(i);
           Vec3 origin;
           bool have_origin = false;
           for (std::size_t c = 0; c < currents; ++c) {
             const Disk& disk = disks[c];
-            OwnSamples& mine = own_samples[v * currents + c];
+            OwnSamples& mine = own_samples[i * currents + c];
             mine = {0, 0, 0.0, 0.0};
             if (faces_away(disk, normal)) continue;
             if (!have_origin) {
-              origin = mesh.position(v) + normal * eps;
+              origin = frame.origin(i);
               have_origin = true;
             }
             const ConeSampler::Vertex sampler = disk.cone.at(v);
-            const int own = plan.own_count(v, disk.count);
+            const int own = RaySharing::class_size(own_class, k, disk.count);
             for (int first = 0; first < own; first += kSampleBatch) {
               const int batch = std::min(kSampleBatch, own - first);
-              const int s0 = plan.own_sample(v, first);
+              const int s0 = own_class + first * k;
               sampler.directions(s0, batch, directions, weights, k);
               for (int j = 0; j < batch; ++j) {
                 const double cos = dot(directions[j], normal);
@@ -302,43 +305,48 @@ std::vector<VertexRow> share_rays(const SurfaceMesh& mesh, const RayScene& scene
   // weighted by the cosine at its cell's centre C_s (the ring's rays sample the cell at their
   // own jitters, so v's own jittered directions would add nothing but their cost, a third of
   // the stage), else a ray of v's own (traced with the group's).
+  // Its rays are few (a vertex traces a borrowed sample only where no one in its ring did), so
+  // its groups are larger: with the first pass's groups of 8 most of its scene calls held one
+  // or two rays, each costing Embree nearly a whole packet.
+  const std::size_t fill_groups = (n + kFillGroup - 1) / kFillGroup;
+  const std::size_t fill_chunks = progress_chunks(fill_groups, kSweepVerticesPerChunk / kFillGroup);
   std::vector<BorrowedSamples> borrowed_samples;
   borrowed_samples.reserve(currents);
   for (const Disk& disk : disks) borrowed_samples.emplace_back(disk);
   std::vector<VertexRow> results(currents);
   for (VertexRow& result : results) result.resize(n);
   parallel_ranges_reporting(
-      groups, progress.tail(0.5),
+      fill_groups, progress.tail(0.5),
       [&](std::size_t begin, std::size_t end) {
         std::array<GroupRays, C> rays;
         // Per current and vertex of the group: its sum over its own and borrowed samples, and
         // apart from it (so that the order of the sum does not depend on when a block is
         // traced) its rays of this pass.
-        double fields[C * kGroup], filled[C * kGroup];
+        double fields[C * kFillGroup], filled[C * kFillGroup];
         std::size_t group_first = 0;
         const auto trace = [&](std::size_t c) {
           GroupRays& g = rays[c];
           g.trace(scene, tnear, [&](int k, bool shone) {
-            if (shone) filled[c * kGroup + (g.slot[k] - group_first)] += g.weighted[k];
+            if (shone) filled[c * kFillGroup + (g.slot[k] - group_first)] += g.weighted[k];
           });
         };
-        for (std::size_t i = begin * kGroup, stop = std::min(n, end * kGroup); i < stop; ++i) {
-          if (i % kGroup == 0) group_first = i;
+        for (std::size_t i = begin * kFillGroup, stop = std::min(n, end * kFillGroup); i < stop; ++i) {
+          if (i % kFillGroup == 0) group_first = i;
           const std::size_t v = order[i];
-          const Vec3& normal = mesh.vertex_normal(v);
-          const auto ring = mesh.vertex_neighbours(v);
-          const int k = plan.factor[v];
+          const Vec3 normal = frame.normal(i);
+          const auto ring = frame.ring(i);  // positions in the order, as own_samples is kept
+          const int k = frame.factor(i);
           Vec3 origin;
           bool have_origin = false;
           for (std::size_t c = 0; c < currents; ++c) {
             const Disk& disk = disks[c];
             const BorrowedSamples& b = borrowed_samples[c];
-            double& f = fields[c * kGroup + (i - group_first)];
-            f = filled[c * kGroup + (i - group_first)] = 0;
+            double& f = fields[c * kFillGroup + (i - group_first)];
+            f = filled[c * kFillGroup + (i - group_first)] = 0;
             if (length_squared(normal) > 0 && disk.behind(normal)) f = disk.behind_field(normal);
             if (faces_away(disk, normal)) continue;
-            const OwnSamples& mine_so_far = own_samples[v * currents + c];
-            const std::uint64_t borrowed = b.all & ~b.class_bits[k][plan.own_sample(v, 0)];
+            const OwnSamples& mine_so_far = own_samples[i * currents + c];
+            const std::uint64_t borrowed = b.all & ~b.class_bits[k][frame.own_class(i)];
             // Which samples some of the ring saw lit, and which some saw shadowed.
             std::uint64_t lit_any = 0, dark_any = 0;
             for (std::uint32_t u : ring) {
@@ -374,7 +382,7 @@ std::vector<VertexRow> share_rays(const SurfaceMesh& mesh, const RayScene& scene
             if (own_rays != 0) {
               const ConeSampler::Vertex sampler = disk.cone.at(v);
               if (!have_origin) {
-                origin = mesh.position(v) + normal * eps;
+                origin = frame.origin(i);
                 have_origin = true;
               }
               for (std::uint64_t bits = own_rays; bits != 0; bits &= bits - 1) {
@@ -392,17 +400,17 @@ std::vector<VertexRow> share_rays(const SurfaceMesh& mesh, const RayScene& scene
             }
             f = sum;
           }
-          if ((i + 1) % kGroup == 0 || i + 1 == stop) {
+          if ((i + 1) % kFillGroup == 0 || i + 1 == stop) {
             for (std::size_t c = 0; c < currents; ++c) {
               if (rays[c].m > 0) trace(c);
               for (std::size_t j = group_first; j <= i; ++j)
-                results[c][order[j]] = static_cast<float>(fields[c * kGroup + (j - group_first)] +
-                                                          filled[c * kGroup + (j - group_first)]);
+                results[c][order[j]] = static_cast<float>(fields[c * kFillGroup + (j - group_first)] +
+                                                          filled[c * kFillGroup + (j - group_first)]);
             }
           }
         }
       },
-      group_chunks);
+      fill_chunks);
   return results;
 }
 
@@ -442,6 +450,7 @@ std::vector<VertexRow> compute_currents(const SurfaceMesh& mesh, const RayScene&
     at += share;
   }
   if (!shared.empty()) {
+    const VisitFrame frame(mesh, order, *sharing, ray_epsilon(mesh));
     std::vector<Disk> shared_disks;
     shared_disks.reserve(shared.size());
     for (std::size_t k : shared) shared_disks.push_back(disks[k]);
@@ -454,10 +463,10 @@ std::vector<VertexRow> compute_currents(const SurfaceMesh& mesh, const RayScene&
       const std::span<const Disk> batch(shared_disks.data() + first, sweep);
       std::vector<VertexRow> rows;
       switch (sweep) {
-        case 1: rows = share_rays<1>(mesh, scene, batch, order, *sharing, part); break;
-        case 2: rows = share_rays<2>(mesh, scene, batch, order, *sharing, part); break;
-        case 3: rows = share_rays<3>(mesh, scene, batch, order, *sharing, part); break;
-        default: rows = share_rays<4>(mesh, scene, batch, order, *sharing, part); break;
+        case 1: rows = share_rays<1>(mesh, scene, batch, order, frame, part); break;
+        case 2: rows = share_rays<2>(mesh, scene, batch, order, frame, part); break;
+        case 3: rows = share_rays<3>(mesh, scene, batch, order, frame, part); break;
+        default: rows = share_rays<4>(mesh, scene, batch, order, frame, part); break;
       }
       for (std::size_t j = 0; j < sweep; ++j) results[shared[first + j]] = std::move(rows[j]);
       at = end;

@@ -224,6 +224,14 @@ TEST(Current, SeveralAtOnceGiveEachOnesBitsAlone) {
       EXPECT_EQ(together[k], compute_current(torus, scene, currents[k], 16, seeds[k], span, order, sharing))
           << "current " << k << (sharing ? " with shared rays" : "");
   }
+  // With a plan the result does not depend on the visiting order either (the plan is made once,
+  // the sweep reads the mesh's data through its copy in the order given).
+  std::vector<std::uint32_t> reversed(order.rbegin(), order.rend());
+  EXPECT_EQ(compute_currents(torus, scene, currents, 16, seeds, span, order, &plan),
+            compute_currents(torus, scene, currents, 16, seeds, span, reversed, &plan));
+  std::vector<std::uint32_t> repeated(order.begin(), order.end());
+  repeated[1] = repeated[0];
+  EXPECT_THROW(compute_currents(torus, scene, currents, 16, seeds, span, repeated, &plan), InvalidInput);
   EXPECT_THROW(compute_currents(torus, scene, currents, 16, std::span(seeds).first(4), span, order, &plan),
                InvalidInput);
   EXPECT_TRUE(compute_currents(torus, scene, {}, 16, {}, span, order, &plan).empty());

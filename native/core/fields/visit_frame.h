@@ -1,0 +1,48 @@
+// The per-vertex data a sweep of shared rays reads (ray origins, normals, one-rings and the
+// sharing plan), copied into the visiting order. The sweep then reads it in sequence, whatever
+// order the mesh's vertices came in: on a 1M-triangle torus whose vertices were renumbered at
+// random, the scattered reads of the mesh's own arrays made three currents 1.45x slower than on
+// the same torus in ring order.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+
+#include "core/fields/ray_sharing.h"
+#include "core/math/vec3.h"
+#include "core/mesh/surface_mesh.h"
+#include "core/util/large_buffer.h"
+
+namespace corrode {
+
+class VisitFrame {
+ public:
+  // order: a permutation of the mesh's vertices (else InvalidInput); plan: made for this mesh;
+  // eps: how far rays start off the surface along the normal (ray_epsilon).
+  VisitFrame(const SurfaceMesh& mesh, std::span<const std::uint32_t> order, const RaySharing& plan,
+             double eps);
+
+  std::size_t size() const { return normals_.size(); }
+  // Of vertex order[i]: where its rays start (position + normal * eps, the same bits as taken
+  // from the mesh), its normal, its one-ring as positions in the order, its plan entry.
+  Vec3 origin(std::size_t i) const { return origins_[i].vec(); }
+  Vec3 normal(std::size_t i) const { return normals_[i].vec(); }
+  std::span<const std::uint32_t> ring(std::size_t i) const {
+    return {ring_.data() + ring_start_[i], ring_.data() + ring_start_[i + 1]};
+  }
+  int factor(std::size_t i) const { return factor_[i]; }
+  int own_class(std::size_t i) const { return own_class_[i]; }  // colour mod factor
+
+ private:
+  struct Triple {  // no initialiser, so that the rows are not zero-filled before they are written
+    double x, y, z;
+    Vec3 vec() const { return {x, y, z}; }
+  };
+  LargeVector<Triple> origins_, normals_;
+  LargeVector<std::size_t> ring_start_;
+  LargeVector<std::uint32_t> ring_;
+  LargeVector<std::uint8_t> factor_, own_class_;
+};
+
+}  // namespace corrode

@@ -1,0 +1,63 @@
+#include "core/fields/visit_frame.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <vector>
+
+#include "core/fields/ray_sampling.h"
+#include "core/mesh/shape_generators.h"
+#include "core/mesh/spatial_order.h"
+#include "core/util/errors.h"
+
+namespace corrode {
+namespace {
+
+TEST(VisitFrame, HoldsEachVertexsDataAtItsPlaceInTheOrder) {
+  const SurfaceMesh torus = shapes::torus(1.0, 0.35, 120, 48);
+  const LargeVector<std::uint32_t> order = spatial_order(torus);
+  const RaySharing plan = plan_ray_sharing(torus, order, 0.05 * torus.bounding_diagonal());
+  const double eps = ray_epsilon(torus);
+  const VisitFrame frame(torus, order, plan, eps);
+  ASSERT_EQ(frame.size(), torus.vertex_count());
+  std::vector<std::uint32_t> rank(order.size());
+  for (std::size_t i = 0; i < order.size(); ++i) rank[order[i]] = static_cast<std::uint32_t>(i);
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    const std::size_t v = order[i];
+    const Vec3 origin = torus.position(v) + torus.vertex_normal(v) * eps, o = frame.origin(i);
+    // The same bits as the stages took from the mesh.
+    EXPECT_EQ(o.x, origin.x);
+    EXPECT_EQ(o.y, origin.y);
+    EXPECT_EQ(o.z, origin.z);
+    EXPECT_EQ(frame.normal(i).x, torus.vertex_normal(v).x);
+    EXPECT_EQ(frame.normal(i).z, torus.vertex_normal(v).z);
+    EXPECT_EQ(frame.factor(i), plan.factor[v]);
+    EXPECT_EQ(frame.own_class(i), plan.colour[v] % plan.factor[v]);
+    std::vector<std::uint32_t> want;
+    for (std::uint32_t u : torus.vertex_neighbours(v)) want.push_back(rank[u]);
+    const auto got = frame.ring(i);
+    ASSERT_TRUE(std::equal(got.begin(), got.end(), want.begin(), want.end())) << "vertex " << v;
+  }
+}
+
+TEST(VisitFrame, RefusesAnOrderThatIsNoPermutationAndAForeignPlan) {
+  const SurfaceMesh torus = shapes::torus(1.0, 0.35, 40, 16);
+  const LargeVector<std::uint32_t> order = spatial_order(torus);
+  const RaySharing plan = plan_ray_sharing(torus, order, 1.0);
+  std::vector<std::uint32_t> repeated(order.begin(), order.end());
+  repeated.back() = repeated.front();
+  EXPECT_THROW(VisitFrame(torus, repeated, plan, 1e-4), InvalidInput);
+  std::vector<std::uint32_t> out_of_range(order.begin(), order.end());
+  out_of_range[3] = static_cast<std::uint32_t>(torus.vertex_count());
+  EXPECT_THROW(VisitFrame(torus, out_of_range, plan, 1e-4), InvalidInput);
+  EXPECT_THROW(VisitFrame(torus, std::span(repeated).first(5), plan, 1e-4), InvalidInput);
+  const SurfaceMesh other = shapes::torus(1.0, 0.35, 30, 12);
+  EXPECT_THROW(VisitFrame(torus, order, plan_ray_sharing(other, spatial_order(other), 1.0), 1e-4),
+               InvalidInput);
+  RaySharing broken = plan_ray_sharing(torus, order, 1.0);
+  broken.factor[7] = 0;
+  EXPECT_THROW(VisitFrame(torus, order, broken, 1e-4), InvalidInput);
+}
+
+}  // namespace
+}  // namespace corrode
