@@ -5,9 +5,10 @@
 #include <limits>
 #include <string>
 
+#include "core/fields/progress_chunks.h"
 #include "core/fields/ray_sampling.h"
 #include "core/fields/ray_sharing.h"
-#include "core/fields/progress_chunks.h"
+#include "core/fields/visit_frame.h"
 #include "core/mesh/spatial_order.h"
 #include "core/util/errors.h"
 #include "core/util/large_buffer.h"
@@ -160,15 +161,32 @@ VertexRow compute_accessibility(const SurfaceMesh& mesh, const RayScene& scene,
     return result;
   }
 
-  // Shared rays (ray_sharing.h). First pass: each vertex traces its own class of samples and
-  // keeps its hit points.
+  // Shared rays (ray_sharing.h), reading the mesh through its copy in the visiting order
+  // (visit_frame.h) and keeping each vertex's hits at its place in that order. First pass: each
+  // vertex traces its own class of samples and keeps its hit points.
   const RaySharing& plan = *sharing;
+  const VisitFrame frame(mesh, order, plan);
   const std::size_t n = mesh.vertex_count();
+  const auto own_count = [&](std::size_t i) { return RaySharing::class_size(frame.own_class(i), frame.factor(i), rays); };
+  // Where vertex order[i]'s rays start: accessibility_lift's offset, from the copy.
+  const auto origin_at = [&](std::size_t i) {
+    RayOrigin o;
+    o.p = frame.position(i);
+    o.n = frame.normal(i);
+    o.active = length_squared(o.n) > 0 && max_radius > 0;
+    if (!o.active) return o;
+    const auto ring = frame.ring(i);
+    double sum = 0;
+    for (std::uint32_t u : ring) sum += length(frame.position(u) - o.p);
+    const double mean_edge = ring.empty() ? 0.0 : sum / static_cast<double>(ring.size());
+    o.lift = std::max(eps, 0.1 * mean_edge);
+    o.origin = o.p + o.n * o.lift;
+    return o;
+  };
   SharedHits hits;
   hits.start.resize(n + 1);
   hits.start[0] = 0;
-  for (std::size_t v = 0; v < n; ++v)
-    hits.start[v + 1] = hits.start[v] + static_cast<std::size_t>(plan.own_count(v, rays));
+  for (std::size_t i = 0; i < n; ++i) hits.start[i + 1] = hits.start[i] + static_cast<std::size_t>(own_count(i));
   hits.count.resize(n);
   hits.traced.resize(n);
   hits.points.resize(hits.start[n]);
@@ -178,20 +196,20 @@ VertexRow compute_accessibility(const SurfaceMesh& mesh, const RayScene& scene,
         RayBlock block;
         for (std::size_t i = begin; i != end; ++i) {
           const std::size_t v = order[i];
-          hits.count[v] = hits.traced[v] = 0;
-          const RayOrigin o = ray_origin(mesh, v, eps, max_radius);
+          hits.count[i] = hits.traced[i] = 0;
+          const RayOrigin o = origin_at(i);
           if (!o.active) continue;
           const HemisphereSampler sampler(o.n, rays, seed, v);
-          const int own = plan.own_count(v, rays);
-          HitPoint* kept = hits.points.data() + hits.start[v];
+          const int own = own_count(i);
+          HitPoint* kept = hits.points.data() + hits.start[i];
           int found = 0;
           result[v] = static_cast<float>(trace_samples(
-              scene, sampler, o, tnear, max_radius, plan.own_sample(v, 0), plan.factor[v], own, block,
+              scene, sampler, o, tnear, max_radius, frame.own_class(i), frame.factor(i), own, block,
               [&](const Vec3& x) {
                 kept[found++] = {static_cast<float>(x.x), static_cast<float>(x.y), static_cast<float>(x.z)};
               }));
-          hits.count[v] = static_cast<std::uint8_t>(found);
-          hits.traced[v] = static_cast<std::uint8_t>(own);
+          hits.count[i] = static_cast<std::uint8_t>(found);
+          hits.traced[i] = static_cast<std::uint8_t>(own);
         }
       },
       chunks);
@@ -204,23 +222,23 @@ VertexRow compute_accessibility(const SurfaceMesh& mesh, const RayScene& scene,
         RayBlock block;
         for (std::size_t i = begin; i != end; ++i) {
           const std::size_t v = order[i];
-          if (!has_sphere(mesh, v, max_radius)) continue;
-          const Vec3& p = mesh.position(v);
-          const Vec3& normal = mesh.vertex_normal(v);
+          const Vec3 normal = frame.normal(i);
+          if (!(length_squared(normal) > 0 && max_radius > 0)) continue;
+          const Vec3 p = frame.position(i);
           double best = result[v];
-          int traced = hits.traced[v];
-          for (std::uint32_t u : mesh.vertex_neighbours(v)) {
+          int traced = hits.traced[i];
+          for (std::uint32_t u : frame.ring(i)) {
             traced += hits.traced[u];
             const HitPoint* x = hits.points.data() + hits.start[u];
             for (int h = 0; h < hits.count[u]; ++h)
               best = std::min(best, sphere_bound_through(p, normal, Vec3{x[h].x, x[h].y, x[h].z}));
           }
           if (traced < rays) {
-            const RayOrigin o = ray_origin(mesh, v, eps, max_radius);
+            const RayOrigin o = origin_at(i);
             const HemisphereSampler sampler(o.n, rays, seed, v);
-            const int k = plan.factor[v];
+            const int k = frame.factor(i);
             for (int c = 0; c < k; ++c) {
-              if (c == plan.own_sample(v, 0)) continue;
+              if (c == frame.own_class(i)) continue;
               best = trace_samples(scene, sampler, o, tnear, best, c, k, RaySharing::class_size(c, k, rays), block,
                                    no_hit_kept);
             }

@@ -210,7 +210,7 @@ struct OwnSamples {
 };
 
 // Shared rays (ray_sharing.h) for several currents in one sweep of the vertices: a vertex's
-// ray origin, normal, ring and plan entry are read once for all of them, from their copy in the
+// position, normal, ring and plan entry are read once for all of them, from their copy in the
 // visiting order (visit_frame.h), and its own samples are kept at its place in that order. Each
 // current keeps its own scene calls, cut at the same vertices as when it runs alone, so each
 // gets the same bits.
@@ -223,7 +223,8 @@ std::vector<VertexRow> share_rays(const SurfaceMesh& mesh, const RayScene& scene
                                   const VisitFrame& frame, Progress::Span progress) {
   const std::size_t n = mesh.vertex_count();
   constexpr std::size_t currents = C;
-  const float tnear = static_cast<float>(ray_epsilon(mesh));
+  const double eps = ray_epsilon(mesh);
+  const float tnear = static_cast<float>(eps);
   // A vertex traces a few rays of its own here, so the rays of a group of vertices consecutive
   // in the visiting order go to Embree together, keeping its packets full; fixed groups, so
   // which rays share a packet does not depend on the threads.
@@ -271,7 +272,7 @@ std::vector<VertexRow> share_rays(const SurfaceMesh& mesh, const RayScene& scene
             mine = {0, 0, 0.0, 0.0};
             if (faces_away(disk, normal)) continue;
             if (!have_origin) {
-              origin = frame.origin(i);
+              origin = frame.position(i) + normal * eps;
               have_origin = true;
             }
             const ConeSampler::Vertex sampler = disk.cone.at(v);
@@ -382,7 +383,7 @@ std::vector<VertexRow> share_rays(const SurfaceMesh& mesh, const RayScene& scene
             if (own_rays != 0) {
               const ConeSampler::Vertex sampler = disk.cone.at(v);
               if (!have_origin) {
-                origin = frame.origin(i);
+                origin = frame.position(i) + normal * eps;
                 have_origin = true;
               }
               for (std::uint64_t bits = own_rays; bits != 0; bits &= bits - 1) {
@@ -450,7 +451,7 @@ std::vector<VertexRow> compute_currents(const SurfaceMesh& mesh, const RayScene&
     at += share;
   }
   if (!shared.empty()) {
-    const VisitFrame frame(mesh, order, *sharing, ray_epsilon(mesh));
+    const VisitFrame frame(mesh, order, *sharing);
     std::vector<Disk> shared_disks;
     shared_disks.reserve(shared.size());
     for (std::size_t k : shared) shared_disks.push_back(disks[k]);

@@ -15,13 +15,13 @@ constexpr std::size_t kGrain = std::size_t{1} << 14;
 }  // namespace
 
 VisitFrame::VisitFrame(const SurfaceMesh& mesh, std::span<const std::uint32_t> order,
-                       const RaySharing& plan, double eps) {
+                       const RaySharing& plan) {
   const std::size_t n = mesh.vertex_count();
   if (order.size() != n)
     throw InvalidInput("visit order: " + std::to_string(order.size()) + " entries for " +
                        std::to_string(n) + " vertices");
   if (plan.factor.size() != n || plan.colour.size() != n)
-    throw InvalidInput("current: the ray sharing plan is for another mesh");
+    throw InvalidInput("ray sharing: the plan is for another mesh");
   // Each vertex's position in the order; a vertex left without one means the order repeats
   // another (relaxed atomic stores: a repeated vertex is written twice, and refused below).
   const std::uint32_t none = static_cast<std::uint32_t>(n);
@@ -42,7 +42,7 @@ VisitFrame::VisitFrame(const SurfaceMesh& mesh, std::span<const std::uint32_t> o
   });
   if (!complete) throw InvalidInput("visit order: not a permutation of the mesh's vertices");
 
-  origins_.resize(n);
+  positions_.resize(n);
   normals_.resize(n);
   factor_.resize(n);
   own_class_.resize(n);
@@ -59,14 +59,14 @@ VisitFrame::VisitFrame(const SurfaceMesh& mesh, std::span<const std::uint32_t> o
         factor_[i] = plan.factor[v];
         own_class_[i] = static_cast<std::uint8_t>(plan.colour[v] % plan.factor[v]);
       }
+      const Vec3& position = mesh.position(v);
       const Vec3& normal = mesh.vertex_normal(v);
-      const Vec3 origin = mesh.position(v) + normal * eps;
-      origins_[i] = {origin.x, origin.y, origin.z};
+      positions_[i] = {position.x, position.y, position.z};
       normals_[i] = {normal.x, normal.y, normal.z};
       ring_start_[i + 1] = mesh.vertex_neighbours(v).size();
     }
   });
-  if (!factors_valid) throw InvalidInput("current: the ray sharing plan has a factor outside 1 to 4");
+  if (!factors_valid) throw InvalidInput("ray sharing: the plan has a factor outside 1 to 4");
   ring_start_[0] = 0;
   for (std::size_t i = 0; i < n; ++i) ring_start_[i + 1] += ring_start_[i];
   ring_.resize(ring_start_[n]);

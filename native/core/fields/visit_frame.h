@@ -1,5 +1,5 @@
-// The per-vertex data a sweep of shared rays reads (ray origins, normals, one-rings and the
-// sharing plan), copied into the visiting order. The sweep then reads it in sequence, whatever
+// The per-vertex data the ray fields read where they share rays (positions, normals, one-rings
+// and the sharing plan), copied into the visiting order. The sweep then reads it in sequence, whatever
 // order the mesh's vertices came in: on a 1M-triangle torus whose vertices were renumbered at
 // random, the scattered reads of the mesh's own arrays made three currents 1.45x slower than on
 // the same torus in ring order.
@@ -18,15 +18,13 @@ namespace corrode {
 
 class VisitFrame {
  public:
-  // order: a permutation of the mesh's vertices (else InvalidInput); plan: made for this mesh;
-  // eps: how far rays start off the surface along the normal (ray_epsilon).
-  VisitFrame(const SurfaceMesh& mesh, std::span<const std::uint32_t> order, const RaySharing& plan,
-             double eps);
+  // order: a permutation of the mesh's vertices (else InvalidInput); plan: made for this mesh.
+  VisitFrame(const SurfaceMesh& mesh, std::span<const std::uint32_t> order, const RaySharing& plan);
 
   std::size_t size() const { return normals_.size(); }
-  // Of vertex order[i]: where its rays start (position + normal * eps, the same bits as taken
-  // from the mesh), its normal, its one-ring as positions in the order, its plan entry.
-  Vec3 origin(std::size_t i) const { return origins_[i].vec(); }
+  // Of vertex order[i]: its position, normal, one-ring (as places in the order, in the mesh's
+  // order of neighbours) and plan entry.
+  Vec3 position(std::size_t i) const { return positions_[i].vec(); }
   Vec3 normal(std::size_t i) const { return normals_[i].vec(); }
   std::span<const std::uint32_t> ring(std::size_t i) const {
     return {ring_.data() + ring_start_[i], ring_.data() + ring_start_[i + 1]};
@@ -39,7 +37,7 @@ class VisitFrame {
     double x, y, z;
     Vec3 vec() const { return {x, y, z}; }
   };
-  LargeVector<Triple> origins_, normals_;
+  LargeVector<Triple> positions_, normals_;
   LargeVector<std::size_t> ring_start_;
   LargeVector<std::uint32_t> ring_;
   LargeVector<std::uint8_t> factor_, own_class_;

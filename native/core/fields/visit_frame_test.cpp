@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <vector>
 
-#include "core/fields/ray_sampling.h"
 #include "core/mesh/shape_generators.h"
 #include "core/mesh/spatial_order.h"
 #include "core/util/errors.h"
@@ -17,18 +16,16 @@ TEST(VisitFrame, HoldsEachVertexsDataAtItsPlaceInTheOrder) {
   const SurfaceMesh torus = shapes::torus(1.0, 0.35, 120, 48);
   const LargeVector<std::uint32_t> order = spatial_order(torus);
   const RaySharing plan = plan_ray_sharing(torus, order, 0.05 * torus.bounding_diagonal());
-  const double eps = ray_epsilon(torus);
-  const VisitFrame frame(torus, order, plan, eps);
+  const VisitFrame frame(torus, order, plan);
   ASSERT_EQ(frame.size(), torus.vertex_count());
   std::vector<std::uint32_t> rank(order.size());
   for (std::size_t i = 0; i < order.size(); ++i) rank[order[i]] = static_cast<std::uint32_t>(i);
   for (std::size_t i = 0; i < order.size(); ++i) {
     const std::size_t v = order[i];
-    const Vec3 origin = torus.position(v) + torus.vertex_normal(v) * eps, o = frame.origin(i);
-    // The same bits as the stages took from the mesh.
-    EXPECT_EQ(o.x, origin.x);
-    EXPECT_EQ(o.y, origin.y);
-    EXPECT_EQ(o.z, origin.z);
+    // The same bits as the mesh's.
+    EXPECT_EQ(frame.position(i).x, torus.position(v).x);
+    EXPECT_EQ(frame.position(i).y, torus.position(v).y);
+    EXPECT_EQ(frame.position(i).z, torus.position(v).z);
     EXPECT_EQ(frame.normal(i).x, torus.vertex_normal(v).x);
     EXPECT_EQ(frame.normal(i).z, torus.vertex_normal(v).z);
     EXPECT_EQ(frame.factor(i), plan.factor[v]);
@@ -46,17 +43,17 @@ TEST(VisitFrame, RefusesAnOrderThatIsNoPermutationAndAForeignPlan) {
   const RaySharing plan = plan_ray_sharing(torus, order, 1.0);
   std::vector<std::uint32_t> repeated(order.begin(), order.end());
   repeated.back() = repeated.front();
-  EXPECT_THROW(VisitFrame(torus, repeated, plan, 1e-4), InvalidInput);
+  EXPECT_THROW(VisitFrame(torus, repeated, plan), InvalidInput);
   std::vector<std::uint32_t> out_of_range(order.begin(), order.end());
   out_of_range[3] = static_cast<std::uint32_t>(torus.vertex_count());
-  EXPECT_THROW(VisitFrame(torus, out_of_range, plan, 1e-4), InvalidInput);
-  EXPECT_THROW(VisitFrame(torus, std::span(repeated).first(5), plan, 1e-4), InvalidInput);
+  EXPECT_THROW(VisitFrame(torus, out_of_range, plan), InvalidInput);
+  EXPECT_THROW(VisitFrame(torus, std::span(repeated).first(5), plan), InvalidInput);
   const SurfaceMesh other = shapes::torus(1.0, 0.35, 30, 12);
-  EXPECT_THROW(VisitFrame(torus, order, plan_ray_sharing(other, spatial_order(other), 1.0), 1e-4),
+  EXPECT_THROW(VisitFrame(torus, order, plan_ray_sharing(other, spatial_order(other), 1.0)),
                InvalidInput);
   RaySharing broken = plan_ray_sharing(torus, order, 1.0);
   broken.factor[7] = 0;
-  EXPECT_THROW(VisitFrame(torus, order, broken, 1e-4), InvalidInput);
+  EXPECT_THROW(VisitFrame(torus, order, broken), InvalidInput);
 }
 
 }  // namespace
