@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
 
 #include "core/fields/progress_chunks.h"
@@ -124,7 +125,7 @@ VertexRow compute_accessibility(const SurfaceMesh& mesh, const RayScene& scene,
                                 double max_radius, int rays, std::uint64_t seed,
                                 Progress::Span progress,
                                 std::span<const std::uint32_t> visit_order_given,
-                                const RaySharing* sharing) {
+                                const RaySharing* sharing, const VisitFrame* given_frame) {
   if (!std::isfinite(max_radius) || max_radius < 0)
     throw InvalidInput("accessibility: max_radius must be finite and >= 0, got " +
                        std::to_string(max_radius));
@@ -164,8 +165,8 @@ VertexRow compute_accessibility(const SurfaceMesh& mesh, const RayScene& scene,
   // Shared rays (ray_sharing.h), reading the mesh through its copy in the visiting order
   // (visit_frame.h) and keeping each vertex's hits at its place in that order. First pass: each
   // vertex traces its own class of samples and keeps its hit points.
-  const RaySharing& plan = *sharing;
-  const VisitFrame frame(mesh, order, plan);
+  std::optional<VisitFrame> own_frame;
+  const VisitFrame& frame = visit_frame(mesh, order, *sharing, given_frame, own_frame);
   const std::size_t n = mesh.vertex_count();
   const auto own_count = [&](std::size_t i) { return RaySharing::class_size(frame.own_class(i), frame.factor(i), rays); };
   // Where vertex order[i]'s rays start: accessibility_lift's offset, from the copy.

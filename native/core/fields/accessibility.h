@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/fields/ray_sharing.h"
+#include "core/fields/visit_frame.h"
 #include "core/mesh/surface_mesh.h"
 #include "core/mesh/vertex_row.h"
 #include "core/rays/ray_scene.h"
@@ -23,11 +24,15 @@ namespace corrode {
 // the result does not depend on it. With a sharing plan (ray_sharing.h, made for this mesh),
 // vertices of dense regions trace a class of their samples and take their ring's hits for the
 // rest; without one, or with more than kMaxSharedSamples rays, every vertex traces them all.
+// Shared rays read the mesh through `frame`, the VisitFrame of this mesh, order and plan, when
+// given (a caller with several ray stages makes it once; a frame of another size is refused),
+// else through one made here.
 VertexRow compute_accessibility(const SurfaceMesh& mesh, const RayScene& scene,
                                 double max_radius, int rays, std::uint64_t seed,
                                 Progress::Span progress,
                                 std::span<const std::uint32_t> visit_order = {},
-                                const RaySharing* sharing = nullptr);
+                                const RaySharing* sharing = nullptr,
+                                const VisitFrame* frame = nullptr);
 
 // --- the pieces of one vertex's query (shared with the benchmark's replay of the same rays) ---
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <string>
 
 #include "core/fields/ray_sampling.h"
@@ -421,7 +422,7 @@ std::vector<VertexRow> compute_currents(const SurfaceMesh& mesh, const RayScene&
                                         std::span<const Current> currents, int samples,
                                         std::span<const std::uint64_t> seeds, Progress::Span progress,
                                         std::span<const std::uint32_t> visit_order_given,
-                                        const RaySharing* sharing) {
+                                        const RaySharing* sharing, const VisitFrame* given_frame) {
   if (seeds.size() != currents.size())
     throw InvalidInput("currents: " + std::to_string(seeds.size()) + " seeds for " +
                        std::to_string(currents.size()) + " currents");
@@ -451,7 +452,8 @@ std::vector<VertexRow> compute_currents(const SurfaceMesh& mesh, const RayScene&
     at += share;
   }
   if (!shared.empty()) {
-    const VisitFrame frame(mesh, order, *sharing);
+    std::optional<VisitFrame> own_frame;
+    const VisitFrame& frame = visit_frame(mesh, order, *sharing, given_frame, own_frame);
     std::vector<Disk> shared_disks;
     shared_disks.reserve(shared.size());
     for (std::size_t k : shared) shared_disks.push_back(disks[k]);

@@ -9,6 +9,7 @@
 
 #include "core/fields/environment_fields.h"
 #include "core/fields/ray_sharing.h"
+#include "core/fields/visit_frame.h"
 #include "core/mesh/surface_mesh.h"
 #include "core/mesh/vertex_row.h"
 #include "core/rays/ray_scene.h"
@@ -31,11 +32,12 @@ VertexRow compute_current(const SurfaceMesh& mesh, const RayScene& scene,
 // The same for several currents at once, current k jittered from seeds[k] (one seed per
 // current, else InvalidInput): each row the same bits as compute_current of that current alone.
 // With a plan, the currents that share rays do so in one sweep of the mesh, reading each
-// vertex's data once for all of them.
+// vertex's data once for all of them, through `frame` as compute_accessibility does.
 std::vector<VertexRow> compute_currents(const SurfaceMesh& mesh, const RayScene& scene,
                                         std::span<const Current> currents, int samples,
                                         std::span<const std::uint64_t> seeds, Progress::Span progress,
                                         std::span<const std::uint32_t> visit_order = {},
-                                        const RaySharing* sharing = nullptr);
+                                        const RaySharing* sharing = nullptr,
+                                        const VisitFrame* frame = nullptr);
 
 }  // namespace corrode

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <span>
 #include <sstream>
 #include <string>
@@ -11,6 +12,7 @@
 #include "core/fields/current.h"
 #include "core/fields/curvature.h"
 #include "core/fields/salt_noise.h"
+#include "core/fields/visit_frame.h"
 #include "core/mesh/spatial_order.h"
 #include "core/rays/ray_scene.h"
 #include "core/util/errors.h"
@@ -148,16 +150,25 @@ EnvironmentFields compute_environment_fields(const SurfaceMesh& mesh,
   const RaySharing plan =
       settings.share_rays ? plan_ray_sharing(mesh, order, fields.max_accessibility) : RaySharing{};
   const RaySharing* sharing = settings.share_rays ? &plan : nullptr;
+  // The mesh's data in that order, for the ray stages where they share rays (visit_frame.h).
+  const bool any_stage_shares =
+      settings.accessibility_rays <= kMaxSharedSamples ||
+      std::any_of(settings.currents.begin(), settings.currents.end(), [&](const Current& c) {
+        return c.spread_degrees == 0 || settings.current_samples <= kMaxSharedSamples;
+      });
+  std::optional<VisitFrame> frame;
+  if (sharing && plan.active() && any_stage_shares) frame.emplace(mesh, order, plan);
+  const VisitFrame* shared_frame = frame ? &*frame : nullptr;
   fields.accessibility = compute_accessibility(mesh, scene, fields.max_accessibility,
                                                settings.accessibility_rays, settings.seed, span(1),
-                                               order, sharing);
+                                               order, sharing, shared_frame);
   if (any_current) {
     // Each current jitters its samples independently of the others.
     std::vector<std::uint64_t> seeds;
     for (std::size_t k = 0; k < settings.currents.size(); ++k)
       seeds.push_back(hash_combine(settings.seed, kCurrentSeedStream, k));
     fields.current = compute_currents(mesh, scene, settings.currents, settings.current_samples,
-                                      seeds, span(2), order, sharing);
+                                      seeds, span(2), order, sharing, shared_frame);
   }
 
   fields.salt = compute_salt(mesh, fields.salt_scale, settings.seed, span(stages.size() - 1));

@@ -78,4 +78,14 @@ VisitFrame::VisitFrame(const SurfaceMesh& mesh, std::span<const std::uint32_t> o
   });
 }
 
+const VisitFrame& visit_frame(const SurfaceMesh& mesh, std::span<const std::uint32_t> order,
+                              const RaySharing& plan, const VisitFrame* given,
+                              std::optional<VisitFrame>& storage) {
+  if (!given) return storage.emplace(mesh, order, plan);
+  if (given->size() != mesh.vertex_count())
+    throw InvalidInput("visit frame: " + std::to_string(given->size()) + " vertices for a mesh of " +
+                       std::to_string(mesh.vertex_count()));
+  return *given;
+}
+
 }  // namespace corrode

@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 
 #include "core/fields/ray_sharing.h"
@@ -42,5 +43,11 @@ class VisitFrame {
   LargeVector<std::uint32_t> ring_;
   LargeVector<std::uint8_t> factor_, own_class_;
 };
+
+// `given` when not null (it must have one entry per vertex, else InvalidInput), otherwise a
+// frame of (mesh, order, plan) made in `storage`.
+const VisitFrame& visit_frame(const SurfaceMesh& mesh, std::span<const std::uint32_t> order,
+                              const RaySharing& plan, const VisitFrame* given,
+                              std::optional<VisitFrame>& storage);
 
 }  // namespace corrode

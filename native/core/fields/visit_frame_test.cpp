@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <vector>
 
+#include "core/fields/accessibility.h"
+#include "core/fields/current.h"
 #include "core/mesh/shape_generators.h"
 #include "core/mesh/spatial_order.h"
 #include "core/util/errors.h"
@@ -54,6 +56,32 @@ TEST(VisitFrame, RefusesAnOrderThatIsNoPermutationAndAForeignPlan) {
   RaySharing broken = plan_ray_sharing(torus, order, 1.0);
   broken.factor[7] = 0;
   EXPECT_THROW(VisitFrame(torus, order, broken), InvalidInput);
+}
+
+TEST(VisitFrame, RayStagesGivenTheFrameGiveTheBitsTheyGiveWithTheirOwn) {
+  const SurfaceMesh torus = shapes::torus(1.0, 0.35, 240, 96);
+  const RayScene scene(torus, {});
+  const LargeVector<std::uint32_t> order = spatial_order(torus);
+  const double cap = 0.05 * torus.bounding_diagonal();
+  const RaySharing plan = plan_ray_sharing(torus, order, cap);
+  ASSERT_TRUE(plan.active());
+  const VisitFrame frame(torus, order, plan);
+  Progress progress;
+  const Progress::Span span(progress, 0, 1, "stage");
+  EXPECT_EQ(compute_accessibility(torus, scene, cap, 32, 5, span, order, &plan, &frame),
+            compute_accessibility(torus, scene, cap, 32, 5, span, order, &plan));
+  const std::vector<Current> currents = {{{1, 0.2, -0.3}, 1.0, 20.0}, {{0, 0, -1}, 2.0, 0.0}};
+  const std::vector<std::uint64_t> seeds = {4, 5};
+  EXPECT_EQ(compute_currents(torus, scene, currents, 16, seeds, span, order, &plan, &frame),
+            compute_currents(torus, scene, currents, 16, seeds, span, order, &plan));
+  // A frame of another mesh is refused before it is read.
+  const SurfaceMesh other = shapes::torus(1.0, 0.35, 60, 24);
+  const LargeVector<std::uint32_t> other_order = spatial_order(other);
+  const VisitFrame other_frame(other, other_order, plan_ray_sharing(other, other_order, cap));
+  EXPECT_THROW(compute_accessibility(torus, scene, cap, 32, 5, span, order, &plan, &other_frame),
+               InvalidInput);
+  EXPECT_THROW(compute_currents(torus, scene, currents, 16, seeds, span, order, &plan, &other_frame),
+               InvalidInput);
 }
 
 }  // namespace
