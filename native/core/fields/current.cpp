@@ -445,10 +445,7 @@ std::vector<VertexRow> compute_currents(const SurfaceMesh& mesh, const RayScene&
   const double share = 1.0 / static_cast<double>(std::max<std::size_t>(1, currents.size()));
   double at = 0;
   for (std::size_t k : traced) {
-    const Progress::Span part(progress.progress(), progress.begin() + (progress.end() - progress.begin()) * at,
-                              progress.begin() + (progress.end() - progress.begin()) * (at + share),
-                              progress.stage());
-    results[k] = trace_every_sample(mesh, scene, disks[k], order, part);
+    results[k] = trace_every_sample(mesh, scene, disks[k], order, progress.part(at, at + share));
     at += share;
   }
   if (!shared.empty()) {
@@ -460,9 +457,7 @@ std::vector<VertexRow> compute_currents(const SurfaceMesh& mesh, const RayScene&
     for (std::size_t first = 0; first < shared.size(); first += kMaxSweep) {
       const std::size_t sweep = std::min(kMaxSweep, shared.size() - first);
       const double end = at + share * static_cast<double>(sweep);
-      const Progress::Span part(progress.progress(), progress.begin() + (progress.end() - progress.begin()) * at,
-                                progress.begin() + (progress.end() - progress.begin()) * std::min(1.0, end),
-                                progress.stage());
+      const Progress::Span part = progress.part(at, std::min(1.0, end));
       const std::span<const Disk> batch(shared_disks.data() + first, sweep);
       std::vector<VertexRow> rows;
       switch (sweep) {

@@ -316,10 +316,6 @@ Curvature compute_curvature(const SurfaceMesh& mesh, double radius, Progress::Sp
     throw InvalidInput("curvature radius must be finite and >= 0, got " + std::to_string(radius));
   const std::size_t n = mesh.vertex_count();
   constexpr double split = 0.2;  // share of the span for the ball estimate's one-ring pass
-  auto sub = [&](double from, double to) {
-    const double b = progress.begin(), e = progress.end();
-    return Progress::Span(progress.progress(), b + (e - b) * from, b + (e - b) * to, progress.stage());
-  };
 
   Curvature out(n);
   // Both estimates end alike: non-finite pairs read as flat, then kappa_1 from the pair.
@@ -349,7 +345,7 @@ Curvature compute_curvature(const SurfaceMesh& mesh, double radius, Progress::Sp
   // The ball walk reads the angle defects of the vertices it reaches: one-rings first.
   std::vector<OneRing> rings(n);
   parallel_for_reporting(
-      n, sub(0.0, split),
+      n, progress.part(0.0, split),
       [&](std::size_t v) {
         rings[v] = one_ring(mesh, v);
         out.mixed_area[v] = rings[v].area;
@@ -358,7 +354,7 @@ Curvature compute_curvature(const SurfaceMesh& mesh, double radius, Progress::Sp
   const EdgeBends bends = edge_bends(mesh);
   tbb::enumerable_thread_specific<WalkScratch> scratch;
   parallel_for_reporting(
-      n, sub(split, 1.0),
+      n, progress.part(split, 1.0),
       [&](std::size_t v) {
         double gaussian, mean;
         ball_curvature(mesh, bends, rings, v, radius, scratch.local(), gaussian, mean);

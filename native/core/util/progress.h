@@ -37,9 +37,11 @@ class Progress {
     double begin() const { return begin_; }
     double end() const { return end_; }
     std::string_view stage() const { return stage_; }
-    // The first `fraction` of this span, and the rest, for a stage done in two passes.
+    // The first `fraction` of this span, and the rest, for a stage done in two passes (their
+    // shared ends exactly this span's); the part from fraction `from` to `to`, for one in parts.
     Span head(double fraction) const { return {progress_, begin_, at(fraction), stage_}; }
     Span tail(double fraction) const { return {progress_, at(fraction), end_, stage_}; }
+    Span part(double from, double to) const { return {progress_, at(from), at(to), stage_}; }
 
    private:
     double at(double fraction) const { return begin_ + (end_ - begin_) * fraction; }
