@@ -27,12 +27,24 @@ static_assert(kBlock <= kSampleBatch);
 
 }  // namespace
 
-double accessibility_lift(const SurfaceMesh& mesh, std::size_t v, double epsilon) {
-  const auto ring = mesh.vertex_neighbours(v);
+namespace {
+
+// accessibility_lift of a vertex at p whose ring's positions position_of(w) gives: from the mesh,
+// or from its copy in the visiting order (the same positions in the same ring order, the same bits).
+template <class PositionOf>
+double lift_over_ring(const Vec3& p, std::span<const std::uint32_t> ring, PositionOf&& position_of,
+                      double epsilon) {
   double sum = 0;
-  for (std::uint32_t w : ring) sum += length(mesh.position(w) - mesh.position(v));
+  for (std::uint32_t w : ring) sum += length(position_of(w) - p);
   const double mean_edge = ring.empty() ? 0.0 : sum / static_cast<double>(ring.size());
   return std::max(epsilon, 0.1 * mean_edge);
+}
+
+}  // namespace
+
+double accessibility_lift(const SurfaceMesh& mesh, std::size_t v, double epsilon) {
+  return lift_over_ring(mesh.position(v), mesh.vertex_neighbours(v),
+                        [&](std::uint32_t w) -> const Vec3& { return mesh.position(w); }, epsilon);
 }
 
 double tangent_sphere_bound(double distance, double cos_theta, double lift) {
@@ -62,19 +74,26 @@ struct RayOrigin {
   bool active = false;  // false for an isolated vertex or a zero cap: no sphere
 };
 
-bool has_sphere(const SurfaceMesh& mesh, std::size_t v, double max_radius) {
-  return length_squared(mesh.vertex_normal(v)) > 0 && max_radius > 0;
+bool has_sphere(const Vec3& normal, double max_radius) {
+  return length_squared(normal) > 0 && max_radius > 0;
+}
+
+// Of a vertex at p with normal n, its lift taken by lift() only where it has a sphere.
+template <class Lift>
+RayOrigin ray_origin(const Vec3& p, const Vec3& n, double max_radius, Lift&& lift) {
+  RayOrigin o;
+  o.p = p;
+  o.n = n;
+  o.active = has_sphere(n, max_radius);
+  if (!o.active) return o;
+  o.lift = lift();
+  o.origin = o.p + o.n * o.lift;
+  return o;
 }
 
 RayOrigin ray_origin(const SurfaceMesh& mesh, std::size_t v, double eps, double max_radius) {
-  RayOrigin o;
-  o.p = mesh.position(v);
-  o.n = mesh.vertex_normal(v);
-  o.active = has_sphere(mesh, v, max_radius);
-  if (!o.active) return o;
-  o.lift = accessibility_lift(mesh, v, eps);
-  o.origin = o.p + o.n * o.lift;
-  return o;
+  return ray_origin(mesh.position(v), mesh.vertex_normal(v), max_radius,
+                    [&] { return accessibility_lift(mesh, v, eps); });
 }
 
 // Traces samples first, first + stride, ... (count of them) from o, each block's segments cut
@@ -169,20 +188,12 @@ VertexRow compute_accessibility(const SurfaceMesh& mesh, const RayScene& scene,
   const VisitFrame& frame = visit_frame(mesh, order, *sharing, given_frame, own_frame);
   const std::size_t n = mesh.vertex_count();
   const auto own_count = [&](std::size_t i) { return RaySharing::class_size(frame.own_class(i), frame.factor(i), rays); };
-  // Where vertex order[i]'s rays start: accessibility_lift's offset, from the copy.
+  // Where vertex order[i]'s rays start, from the copy.
   const auto origin_at = [&](std::size_t i) {
-    RayOrigin o;
-    o.p = frame.position(i);
-    o.n = frame.normal(i);
-    o.active = length_squared(o.n) > 0 && max_radius > 0;
-    if (!o.active) return o;
-    const auto ring = frame.ring(i);
-    double sum = 0;
-    for (std::uint32_t u : ring) sum += length(frame.position(u) - o.p);
-    const double mean_edge = ring.empty() ? 0.0 : sum / static_cast<double>(ring.size());
-    o.lift = std::max(eps, 0.1 * mean_edge);
-    o.origin = o.p + o.n * o.lift;
-    return o;
+    const Vec3 p = frame.position(i);
+    return ray_origin(p, frame.normal(i), max_radius, [&] {
+      return lift_over_ring(p, frame.ring(i), [&](std::uint32_t u) { return frame.position(u); }, eps);
+    });
   };
   SharedHits hits;
   hits.start.resize(n + 1);
@@ -224,7 +235,7 @@ VertexRow compute_accessibility(const SurfaceMesh& mesh, const RayScene& scene,
         for (std::size_t i = begin; i != end; ++i) {
           const std::size_t v = order[i];
           const Vec3 normal = frame.normal(i);
-          if (!(length_squared(normal) > 0 && max_radius > 0)) continue;
+          if (!has_sphere(normal, max_radius)) continue;
           const Vec3 p = frame.position(i);
           double best = result[v];
           int traced = hits.traced[i];
