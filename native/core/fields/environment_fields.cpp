@@ -151,13 +151,8 @@ EnvironmentFields compute_environment_fields(const SurfaceMesh& mesh,
       settings.share_rays ? plan_ray_sharing(mesh, order, fields.max_accessibility) : RaySharing{};
   const RaySharing* sharing = settings.share_rays ? &plan : nullptr;
   // The mesh's data in that order, for the ray stages where they share rays (visit_frame.h).
-  const bool any_stage_shares =
-      settings.accessibility_rays <= kMaxSharedSamples ||
-      std::any_of(settings.currents.begin(), settings.currents.end(), [&](const Current& c) {
-        return c.spread_degrees == 0 || settings.current_samples <= kMaxSharedSamples;
-      });
   std::optional<VisitFrame> frame;
-  if (sharing && plan.active() && any_stage_shares) frame.emplace(mesh, order, plan);
+  if (sharing && plan.active()) frame.emplace(mesh, order, plan);
   const VisitFrame* shared_frame = frame ? &*frame : nullptr;
   fields.accessibility = compute_accessibility(mesh, scene, fields.max_accessibility,
                                                settings.accessibility_rays, settings.seed, span(1),

@@ -382,12 +382,12 @@ RayScene::RayScene(const SurfaceMesh& mesh, const std::vector<SurfaceMesh>& occl
   rtcSetSceneBuildQuality(impl_->scene, RTC_BUILD_QUALITY_MEDIUM);
   check("scene setup");
   impl_->meshes.reserve(1 + occluders.size());
-  impl_->meshes.push_back(float_copies(mesh));
-  attach_mesh(device, impl_->scene, mesh, impl_->meshes.back(), 0);
-  for (std::size_t k = 0; k < occluders.size(); ++k) {
-    impl_->meshes.push_back(float_copies(occluders[k]));
-    attach_mesh(device, impl_->scene, occluders[k], impl_->meshes.back(), static_cast<unsigned>(k + 1));
-  }
+  const auto add = [&](const SurfaceMesh& m, unsigned id) {
+    impl_->meshes.push_back(float_copies(m));
+    attach_mesh(device, impl_->scene, m, impl_->meshes.back(), id);
+  };
+  add(mesh, 0);
+  for (std::size_t k = 0; k < occluders.size(); ++k) add(occluders[k], static_cast<unsigned>(k + 1));
   rtcCommitScene(impl_->scene);
   check("scene build");
 }
