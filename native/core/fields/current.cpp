@@ -205,9 +205,13 @@ struct GroupRays {
 };
 
 // A vertex's own samples of one current, after the first pass.
+// Mask: 32 bits where every current of the sweep has at most 32 samples, else 64. With one sum
+// and 32-bit masks an entry is 16 bytes, half what the second pass read of the ring before:
+// 1.3 % of three currents on the 1M torus.
+template <class Mask>
 struct OwnSamples {
-  std::uint64_t traced, open;  // bit s: sample s traced, and seeing the current
-  double still, lit;           // sums of the terms of own samples facing away, and traced and lit
+  Mask traced, open;  // bit s: sample s traced, and seeing the current
+  double sum;         // the terms of those facing away (still water) and of those traced and lit
 };
 
 // Shared rays (ray_sharing.h) for several currents in one sweep of the vertices: a vertex's
@@ -218,7 +222,7 @@ struct OwnSamples {
 // C currents at a time (1 to kMaxSweep), so that the per-current state sits in fixed arrays.
 constexpr std::size_t kMaxSweep = 4;
 
-template <std::size_t C>
+template <std::size_t C, class Mask>
 std::vector<VertexRow> share_rays(const SurfaceMesh& mesh, const RayScene& scene,
                                   std::span<const Disk> disks, std::span<const std::uint32_t> order,
                                   const VisitFrame& frame, Progress::Span progress) {
@@ -240,66 +244,70 @@ std::vector<VertexRow> share_rays(const SurfaceMesh& mesh, const RayScene& scene
 
   // First pass: each vertex takes its own class of samples: those facing away from its surface
   // count at once (still water), the others are traced; it keeps which it traced, which saw the
-  // current, and the two sums of its own samples' terms (each in sample order).
+  // current, and the sum of its own samples' terms.
   // One block, the currents of a vertex side by side, untouched until the first pass writes
   // each vertex's entries on the thread that traces it (on huge pages: fresh 4 KiB pages cost
   // more than the work on a virtual machine).
-  LargeVector<OwnSamples> own_samples(n * currents);  // by position in the order
+  LargeVector<OwnSamples<Mask>> own_samples(n * currents);  // by position in the order
   parallel_ranges_reporting(
       groups, progress.head(0.5),
       [&](std::size_t begin, std::size_t end) {
         std::array<GroupRays, C> rays;
-        Vec3 directions[kSampleBatch];
-        double weights[kSampleBatch];
+        // One current's own samples of a group's vertices, drawn together (2.5 % of three
+        // currents on the 1M torus against a vertex at a time): each draw's vertex (its slot in
+        // the group), direction and weight.
+        ConeSampler::Draw draws[kGroup * kMaxSharedSamples];
+        std::uint8_t drawn_by[kGroup * kMaxSharedSamples];
+        Vec3 directions[kGroup * kMaxSharedSamples];
+        double weights[kGroup * kMaxSharedSamples];
+        Vec3 normals[kGroup], origins[kGroup];
         const auto record = [&](std::size_t c, const GroupRays& g) {
           return [&, c](int k, bool lit) {
-            OwnSamples& o = own_samples[g.slot[k] * currents + c];
-            o.traced |= std::uint64_t{1} << g.sample[k];
+            OwnSamples<Mask>& o = own_samples[g.slot[k] * currents + c];
+            o.traced |= Mask{1} << g.sample[k];
             if (!lit) return;
-            o.open |= std::uint64_t{1} << g.sample[k];
-            o.lit += g.weighted[k];
+            o.open |= Mask{1} << g.sample[k];
+            o.sum += g.weighted[k];
           };
         };
         const auto trace = [&](std::size_t c) { rays[c].trace(scene, tnear, record(c, rays[c])); };
-        for (std::size_t i = begin * kGroup, stop = std::min(n, end * kGroup); i < stop; ++i) {
-          const std::size_t v = order[i];
-          const Vec3 normal = frame.normal(i);
-          const int k = frame.factor(i), own_class = frame.own_class(i);
-          Vec3 origin;
-          bool have_origin = false;
+        for (std::size_t g = begin; g != end; ++g) {
+          const std::size_t first = g * kGroup, size = std::min(n, first + kGroup) - first;
+          for (std::size_t j = 0; j < size; ++j) {
+            normals[j] = frame.normal(first + j);
+            origins[j] = frame.position(first + j) + normals[j] * eps;
+          }
+          // Each current's rays in the order a vertex at a time would give them (vertex, then
+          // sample), cut into the same scene calls.
           for (std::size_t c = 0; c < currents; ++c) {
             const Disk& disk = disks[c];
-            OwnSamples& mine = own_samples[i * currents + c];
-            mine = {0, 0, 0.0, 0.0};
-            if (faces_away(disk, normal)) continue;
-            if (!have_origin) {
-              origin = frame.position(i) + normal * eps;
-              have_origin = true;
-            }
-            const ConeSampler::Vertex sampler = disk.cone.at(v);
-            const int own = RaySharing::class_size(own_class, k, disk.count);
-            for (int first = 0; first < own; first += kSampleBatch) {
-              const int batch = std::min(kSampleBatch, own - first);
-              const int s0 = own_class + first * k;
-              sampler.directions(s0, batch, directions, weights, k);
-              for (int j = 0; j < batch; ++j) {
-                const double cos = dot(directions[j], normal);
-                const double weighted = weights[j] * disk.intensity * cos;
-                if (cos <= 0) {
-                  mine.still += weighted;
-                  continue;
-                }
-                rays[c].push(origin, directions[j], i, s0 + j * k, weighted);
-                if (rays[c].m == kBlock) trace(c);
+            int m = 0;
+            for (std::size_t j = 0; j < size; ++j) {
+              const std::size_t i = first + j;
+              own_samples[i * currents + c] = {0, 0, 0.0};
+              if (faces_away(disk, normals[j])) continue;
+              const ConeSampler::Vertex sampler = disk.cone.at(order[i]);
+              const int k = frame.factor(i), own_class = frame.own_class(i);
+              for (int q = 0, own = RaySharing::class_size(own_class, k, disk.count); q < own; ++q) {
+                draws[m] = sampler.draw(own_class + q * k);
+                drawn_by[m++] = static_cast<std::uint8_t>(j);
               }
             }
+            disk.cone.directions(draws, m, directions, weights);
+            for (int q = 0; q < m; ++q) {
+              const std::size_t j = drawn_by[q], i = first + j;
+              const double cos = dot(directions[q], normals[j]);
+              const double weighted = weights[q] * disk.intensity * cos;
+              if (cos <= 0) {
+                own_samples[i * currents + c].sum += weighted;
+                continue;
+              }
+              rays[c].push(origins[j], directions[q], i, draws[q].sample, weighted);
+              if (rays[c].m == kBlock) trace(c);
+            }
+            if (rays[c].m > 0) trace(c);
           }
-          if ((i + 1) % kGroup == 0)
-            for (std::size_t c = 0; c < currents; ++c)
-              if (rays[c].m > 0) trace(c);
         }
-        for (std::size_t c = 0; c < currents; ++c)
-          if (rays[c].m > 0) trace(c);
       },
       group_chunks);
 
@@ -325,6 +333,12 @@ std::vector<VertexRow> share_rays(const SurfaceMesh& mesh, const RayScene& scene
         // apart from it (so that the order of the sum does not depend on when a block is
         // traced) its rays of this pass.
         double fields[C * kFillGroup], filled[C * kFillGroup];
+        // Per current: the group's samples its vertices trace themselves (no one in their ring
+        // did), and each one's vertex in the group.
+        std::array<std::vector<ConeSampler::Draw>, C> own_draws;
+        std::array<std::vector<std::uint8_t>, C> own_drawn_by;
+        std::vector<Vec3> directions;
+        std::vector<double> weights;
         std::size_t group_first = 0;
         const auto trace = [&](std::size_t c) {
           GroupRays& g = rays[c];
@@ -338,8 +352,6 @@ std::vector<VertexRow> share_rays(const SurfaceMesh& mesh, const RayScene& scene
           const Vec3 normal = frame.normal(i);
           const auto ring = frame.ring(i);  // positions in the order, as own_samples is kept
           const int k = frame.factor(i);
-          Vec3 origin;
-          bool have_origin = false;
           for (std::size_t c = 0; c < currents; ++c) {
             const Disk& disk = disks[c];
             const BorrowedSamples& b = borrowed_samples[c];
@@ -347,12 +359,12 @@ std::vector<VertexRow> share_rays(const SurfaceMesh& mesh, const RayScene& scene
             f = filled[c * kFillGroup + (i - group_first)] = 0;
             if (length_squared(normal) > 0 && disk.behind(normal)) f = disk.behind_field(normal);
             if (faces_away(disk, normal)) continue;
-            const OwnSamples& mine_so_far = own_samples[i * currents + c];
+            const OwnSamples<Mask>& mine_so_far = own_samples[i * currents + c];
             const std::uint64_t borrowed = b.all & ~b.class_bits[k][frame.own_class(i)];
             // Which samples some of the ring saw lit, and which some saw shadowed.
             std::uint64_t lit_any = 0, dark_any = 0;
             for (std::uint32_t u : ring) {
-              const OwnSamples& theirs = own_samples[u * currents + c];
+              const OwnSamples<Mask>& theirs = own_samples[u * currents + c];
               lit_any |= theirs.open;
               dark_any |= theirs.traced & ~theirs.open;
             }
@@ -370,40 +382,48 @@ std::vector<VertexRow> share_rays(const SurfaceMesh& mesh, const RayScene& scene
             const std::uint64_t own_rays = facing & borrowed & ~(lit_any | dark_any);
             const std::uint64_t split = facing & borrowed & lit_any & dark_any;
             const std::uint64_t whole = borrowed & ~own_rays & ~split & (~facing | lit_any);
-            double sum = mine_so_far.still + mine_so_far.lit + dot(b.weighted_sum(whole), normal);
+            double sum = mine_so_far.sum + dot(b.weighted_sum(whole), normal);
             for (std::uint64_t bits = split; bits != 0; bits &= bits - 1) {
               const int s = std::countr_zero(bits);
               int seen = 0, shone = 0;
               for (std::uint32_t u : ring) {
-                const OwnSamples& theirs = own_samples[u * currents + c];
+                const OwnSamples<Mask>& theirs = own_samples[u * currents + c];
                 seen += static_cast<int>((theirs.traced >> s) & 1);
                 shone += static_cast<int>((theirs.open >> s) & 1);
               }
               sum += b.centre_terms[s] * dot(b.centres[s], normal) * (static_cast<double>(shone) / seen);
             }
-            if (own_rays != 0) {
-              const ConeSampler::Vertex sampler = disk.cone.at(v);
-              if (!have_origin) {
-                origin = frame.position(i) + normal * eps;
-                have_origin = true;
-              }
-              for (std::uint64_t bits = own_rays; bits != 0; bits &= bits - 1) {
-                const int s = std::countr_zero(bits);
-                double weight;
-                const Vec3 d = sampler.direction(s, weight);
-                const double own_c = dot(d, normal);
-                if (own_c <= 0) {
-                  sum += weight * disk.intensity * own_c;
-                  continue;
-                }
-                rays[c].push(origin, d, i, s, weight * disk.intensity * own_c);
-                if (rays[c].m == kBlock) trace(c);
-              }
-            }
             f = sum;
+            if (own_rays == 0) continue;
+            const ConeSampler::Vertex sampler = disk.cone.at(v);
+            for (std::uint64_t bits = own_rays; bits != 0; bits &= bits - 1) {
+              own_draws[c].push_back(sampler.draw(std::countr_zero(bits)));
+              own_drawn_by[c].push_back(static_cast<std::uint8_t>(i - group_first));
+            }
           }
           if ((i + 1) % kFillGroup == 0 || i + 1 == stop) {
             for (std::size_t c = 0; c < currents; ++c) {
+              // The group's own rays, drawn together, each added to its vertex's sum after the
+              // rest of it or traced, in the order of vertex and sample.
+              const Disk& disk = disks[c];
+              const int m = static_cast<int>(own_draws[c].size());
+              directions.resize(own_draws[c].size());
+              weights.resize(own_draws[c].size());
+              disk.cone.directions(own_draws[c].data(), m, directions.data(), weights.data());
+              for (int q = 0; q < m; ++q) {
+                const std::size_t slot = group_first + own_drawn_by[c][q];
+                const Vec3 normal_q = frame.normal(slot);
+                const double own_c = dot(directions[q], normal_q);
+                if (own_c <= 0) {
+                  fields[c * kFillGroup + own_drawn_by[c][q]] += weights[q] * disk.intensity * own_c;
+                  continue;
+                }
+                rays[c].push(frame.position(slot) + normal_q * eps, directions[q], slot,
+                             own_draws[c][q].sample, weights[q] * disk.intensity * own_c);
+                if (rays[c].m == kBlock) trace(c);
+              }
+              own_draws[c].clear();
+              own_drawn_by[c].clear();
               if (rays[c].m > 0) trace(c);
               for (std::size_t j = group_first; j <= i; ++j)
                 results[c][order[j]] = static_cast<float>(fields[c * kFillGroup + (j - group_first)] +
@@ -414,6 +434,18 @@ std::vector<VertexRow> share_rays(const SurfaceMesh& mesh, const RayScene& scene
       },
       fill_chunks);
   return results;
+}
+
+template <class Mask>
+std::vector<VertexRow> sweep_of(const SurfaceMesh& mesh, const RayScene& scene, std::span<const Disk> disks,
+                                std::span<const std::uint32_t> order, const VisitFrame& frame,
+                                Progress::Span progress) {
+  switch (disks.size()) {
+    case 1: return share_rays<1, Mask>(mesh, scene, disks, order, frame, progress);
+    case 2: return share_rays<2, Mask>(mesh, scene, disks, order, frame, progress);
+    case 3: return share_rays<3, Mask>(mesh, scene, disks, order, frame, progress);
+    default: return share_rays<4, Mask>(mesh, scene, disks, order, frame, progress);
+  }
 }
 
 }  // namespace
@@ -459,13 +491,10 @@ std::vector<VertexRow> compute_currents(const SurfaceMesh& mesh, const RayScene&
       const double end = at + share * static_cast<double>(sweep);
       const Progress::Span part = progress.part(at, std::min(1.0, end));
       const std::span<const Disk> batch(shared_disks.data() + first, sweep);
-      std::vector<VertexRow> rows;
-      switch (sweep) {
-        case 1: rows = share_rays<1>(mesh, scene, batch, order, frame, part); break;
-        case 2: rows = share_rays<2>(mesh, scene, batch, order, frame, part); break;
-        case 3: rows = share_rays<3>(mesh, scene, batch, order, frame, part); break;
-        default: rows = share_rays<4>(mesh, scene, batch, order, frame, part); break;
-      }
+      const bool narrow = std::all_of(batch.begin(), batch.end(), [](const Disk& d) { return d.count <= 32; });
+      std::vector<VertexRow> rows =
+          narrow ? sweep_of<std::uint32_t>(mesh, scene, batch, order, frame, part)
+                 : sweep_of<std::uint64_t>(mesh, scene, batch, order, frame, part);
       for (std::size_t j = 0; j < sweep; ++j) results[shared[first + j]] = std::move(rows[j]);
       at = end;
     }

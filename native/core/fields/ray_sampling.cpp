@@ -205,7 +205,7 @@ void HemisphereSampler::directions(int first, int n, Vec3* out, double* cos_thet
 }
 
 ConeSampler::ConeSampler(const Vec3& axis, double cos_theta_max, int count, std::uint64_t seed)
-    : axis_(axis), cos_max_(cos_theta_max), seed_(seed), count_(count) {
+    : axis_(axis), cos_max_(cos_theta_max), key_(stream_key(seed, kCurrentStream)), count_(count) {
   orthonormal_basis(axis_, t_, b_);
   // The first `extra` rows hold one cell more than the others.
   const int rows = floor_sqrt(count), base = count / rows, extra = count % rows;
@@ -219,7 +219,7 @@ ConeSampler::ConeSampler(const Vec3& axis, double cos_theta_max, int count, std:
 }
 
 ConeSampler::Vertex ConeSampler::at(std::size_t vertex) const {
-  return Vertex(*this, hash_combine(seed_, kCurrentStream, vertex));
+  return Vertex(*this, stream_hash(key_, vertex));
 }
 
 void ConeSampler::polar(std::uint64_t state, int i, double& cos_theta, double& turns,
@@ -265,6 +265,17 @@ void ConeSampler::directions(std::uint64_t state, int first, int n, Vec3* out, d
   double cos_theta[kSampleBatch], turns[kSampleBatch];
   for (int k = 0; k < n; ++k) polar(state, first + k * stride, cos_theta[k], turns[k], weight[k]);
   from_frame(t_, b_, axis_, cos_theta, turns, n, out);
+}
+
+void ConeSampler::directions(const Draw* draws, int n, Vec3* out, double* weight) const {
+  constexpr int kChunk = 64;
+  double cos_theta[kChunk], turns[kChunk];
+  for (int first = 0; first < n; first += kChunk) {
+    const int m = std::min(kChunk, n - first);
+    for (int k = 0; k < m; ++k)
+      polar(draws[first + k].state, draws[first + k].sample, cos_theta[k], turns[k], weight[first + k]);
+    from_frame(t_, b_, axis_, cos_theta, turns, m, out + first);
+  }
 }
 
 }  // namespace corrode

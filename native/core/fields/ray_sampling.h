@@ -58,6 +58,13 @@ class ConeSampler {
   ConeSampler(const Vec3& axis, double cos_theta_max, int count, std::uint64_t seed);
   int count() const { return count_; }
 
+  // One sample of one vertex (Vertex::draw), so that the samples of several vertices can be
+  // drawn in one call.
+  struct Draw {
+    std::uint64_t state;
+    int sample;
+  };
+
   class Vertex {
    public:
     // Unit direction of sample i in [0, count); weight = its cell's share of the disk (the
@@ -68,6 +75,7 @@ class ConeSampler {
     void directions(int first, int n, Vec3* out, double* weight, int stride = 1) const {
       cone_.directions(state_, first, n, out, weight, stride);
     }
+    Draw draw(int i) const { return {state_, i}; }
 
    private:
     friend class ConeSampler;
@@ -76,6 +84,11 @@ class ConeSampler {
     std::uint64_t state_;  // of corrode::Random(seed, kCurrentStream, vertex)
   };
   Vertex at(std::size_t vertex) const;
+  // The directions and weights of n draws (any n, of any vertices): the same bits as each
+  // vertex's direction(). The disk's frame is the same for every vertex, so a group of
+  // vertices' samples go through the vector sine and cosine together, where one vertex's
+  // own few left most of the vector unit waiting on each other.
+  void directions(const Draw* draws, int n, Vec3* out, double* weight) const;
   // The centre of sample i's cell, the same for every vertex (no jitter), and its weight: where
   // the shared rays (ray_sharing.h) weigh a sample the vertex borrows from its ring.
   Vec3 centre(int i, double& weight) const;
@@ -90,7 +103,7 @@ class ConeSampler {
 
   Vec3 axis_, t_, b_;
   double cos_max_;
-  std::uint64_t seed_;
+  std::uint64_t key_;  // of (seed, kCurrentStream): at(vertex) hashes only the vertex
   int count_;
   // The grid: extra_rows_ rows of long_row_ cells (long_cells_ in all), then short_row_ cells.
   int long_cells_, long_row_, short_row_, extra_rows_;

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstring>
 #include <numbers>
+#include <utility>
+#include <vector>
 
 #include "core/mesh/shape_generators.h"
 
@@ -176,6 +178,29 @@ TEST(RaySampling, StridedBatchesGiveThePerSampleBits) {
         EXPECT_EQ(w, value[k]);
       }
     }
+  }
+}
+
+TEST(RaySampling, ConeDrawsOfManyVerticesGiveThePerSampleBits) {
+  // Samples of several vertices in one call, as the shared currents draw a group's own samples:
+  // more than the call's internal chunk of 64, in an order of vertices and samples not sorted.
+  const ConeSampler cone(normalized(Vec3{-1, 2, 0.5}), std::cos(0.4), 30, 8);
+  std::vector<ConeSampler::Draw> draws;
+  std::vector<std::pair<std::size_t, int>> which;
+  for (std::size_t vertex : {7u, 3u, 99999u, 7u, 12u})
+    for (int s = 29; s >= 0; s -= 2) {
+      draws.push_back(cone.at(vertex).draw(s));
+      which.emplace_back(vertex, s);
+    }
+  ASSERT_GT(draws.size(), 64u);
+  std::vector<Vec3> out(draws.size());
+  std::vector<double> weights(draws.size());
+  cone.directions(draws.data(), static_cast<int>(draws.size()), out.data(), weights.data());
+  for (std::size_t k = 0; k < draws.size(); ++k) {
+    double w;
+    const Vec3 alone = cone.at(which[k].first).direction(which[k].second, w);
+    expect_same_bits(out[k], alone, "cone draw", which[k].second);
+    EXPECT_EQ(w, weights[k]);
   }
 }
 

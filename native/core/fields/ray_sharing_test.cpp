@@ -27,9 +27,9 @@ VertexRow accessibility(const SurfaceMesh& mesh, const RayScene& scene, double c
 }
 
 VertexRow current(const SurfaceMesh& mesh, const RayScene& scene, const Current& c,
-                           const RaySharing* sharing, std::uint64_t seed = 1) {
+                           const RaySharing* sharing, std::uint64_t seed = 1, int samples = 16) {
   Progress progress;
-  return compute_current(mesh, scene, c, 16, seed, Progress::Span(progress, 0, 1, "c"), {}, sharing);
+  return compute_current(mesh, scene, c, samples, seed, Progress::Span(progress, 0, 1, "c"), {}, sharing);
 }
 
 double mean_abs_difference(const VertexRow& a, const VertexRow& b) {
@@ -150,22 +150,27 @@ TEST(RaySharing, SharedCurrentKeepsTheShadowAndItsMean) {
   const RaySharing plan = plan_for(ground, 0.1 * ground.bounding_diagonal());
   ASSERT_TRUE(plan.active());
   const Current c{{0.3, 0.0, -1.0}, 1.0, 10.0};
-  const VertexRow shared = current(ground, scene, c, &plan);
-  const VertexRow all = current(ground, scene, c, nullptr);
-  const VertexRow other_seed = current(ground, scene, c, nullptr, 2);
-  double mean_shared = 0, mean_all = 0;
-  std::size_t shadow_shared = 0, shadow_all = 0;
-  for (std::size_t v = 0; v < ground.vertex_count(); ++v) {
-    mean_shared += shared[v];
-    mean_all += all[v];
-    shadow_shared += shared[v] < 0.5f * all[0];  // vertex 0, a corner, sees the whole disk
-    shadow_all += all[v] < 0.5f * all[0];
+  // 16 samples, and 48: the first pass keeps which samples each vertex traced in 32 bits up to
+  // 32 samples, in 64 above.
+  for (int samples : {16, 48}) {
+    SCOPED_TRACE(samples);
+    const VertexRow shared = current(ground, scene, c, &plan, 1, samples);
+    const VertexRow all = current(ground, scene, c, nullptr, 1, samples);
+    const VertexRow other_seed = current(ground, scene, c, nullptr, 2, samples);
+    double mean_shared = 0, mean_all = 0;
+    std::size_t shadow_shared = 0, shadow_all = 0;
+    for (std::size_t v = 0; v < ground.vertex_count(); ++v) {
+      mean_shared += shared[v];
+      mean_all += all[v];
+      shadow_shared += shared[v] < 0.5f * all[0];  // vertex 0, a corner, sees the whole disk
+      shadow_all += all[v] < 0.5f * all[0];
   }
   const double n = static_cast<double>(ground.vertex_count());
   EXPECT_GT(shadow_all, ground.vertex_count() / 50);  // the box does shade the plane
   EXPECT_NEAR(mean_shared / n, mean_all / n, 0.01 * all[0]);
   EXPECT_NEAR(static_cast<double>(shadow_shared), static_cast<double>(shadow_all), 0.05 * static_cast<double>(shadow_all));
   EXPECT_LT(mean_abs_difference(shared, all), mean_abs_difference(all, other_seed) + 1e-6);
+  }
 }
 
 TEST(RaySharing, SharedCurrentAtAPoleOfHundredsOfNeighboursStaysAMean) {

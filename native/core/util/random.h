@@ -15,8 +15,15 @@ constexpr std::uint64_t mix64(std::uint64_t z) {
   return z ^ (z >> 31);
 }
 
+// A stream's key, for drawing hash_combine(seed, stream, index) at many indices with one mix
+// each: stream_hash(stream_key(seed, stream), index) == hash_combine(seed, stream, index).
+constexpr std::uint64_t stream_key(std::uint64_t seed, std::uint64_t stream) {
+  return mix64(mix64(seed) ^ stream);
+}
+constexpr std::uint64_t stream_hash(std::uint64_t key, std::uint64_t index) { return mix64(key ^ index); }
+
 constexpr std::uint64_t hash_combine(std::uint64_t seed, std::uint64_t stream, std::uint64_t index) {
-  return mix64(mix64(mix64(seed) ^ stream) ^ index);
+  return stream_hash(stream_key(seed, stream), index);
 }
 
 // Uniform double in [0, 1) with 53 random bits.
