@@ -29,9 +29,6 @@ constexpr double kSaltSpread = 0.40;
 double fade(double t) { return t * t * t * (t * (t * 6 - 15) + 10); }
 double lerp(double t, double a, double b) { return a + t * (b - a); }
 
-// Dot of the offset with one of 12 cube-edge directions (Perlin 2002, sect. 4), chosen by the low
-// four bits of the hash (core/math/perlin_gradient.h).
-double grad(int hash, double x, double y, double z) { return perlin_gradient_dot(static_cast<unsigned>(hash), x, y, z); }
 
 // Integer lattice cell and fraction of a coordinate; the cell wraps at 256, the period of the table.
 int lattice(double x, double& fraction) {
@@ -55,6 +52,12 @@ SolidNoise::SolidNoise(std::uint64_t seed, int octaves, double lacunarity, doubl
   Random random(seed, kPermutationStream);
   for (std::uint64_t i = 255; i > 0; --i) std::swap(perm_[i], perm_[random.below(i + 1)]);
   std::copy(perm_.begin(), perm_.begin() + 256, perm_.begin() + 256);
+  // One of 12 cube-edge directions per entry, chosen by the low four bits of its hash
+  // (core/math/perlin_gradient.h).
+  for (int h : perm_) {
+    const auto& d = PerlinGradientsIn<double>::table[static_cast<unsigned>(h) & 15u];
+    gradient_of_.push_back({d.x, d.y, d.z});
+  }
   // Each octave is shifted by a fixed pseudo-random offset (see fractal()), drawn once here.
   for (int o = 0; o < octaves_; ++o) {
     Random draw(0, kOffsetStream, static_cast<std::uint64_t>(o));
@@ -66,15 +69,19 @@ double SolidNoise::gradient(const Vec3& p) const {
   double x, y, z;
   const int X = lattice(p.x, x), Y = lattice(p.y, y), Z = lattice(p.z, z);
   const double u = fade(x), v = fade(y), w = fade(z);
-  const std::vector<int>& P = perm_;
+  const int* P = perm_.data();
   const int A = P[X] + Y, AA = P[A] + Z, AB = P[A + 1] + Z;
   const int B = P[X + 1] + Y, BA = P[B] + Z, BB = P[B + 1] + Z;
+  // Dot of the offset from a corner with the gradient of the corner's hash P[i].
+  const auto grad = [G = gradient_of_.data()](int i, double gx, double gy, double gz) {
+    return G[i].x * gx + G[i].y * gy + G[i].z * gz;
+  };
   const double value =
       lerp(w,
-           lerp(v, lerp(u, grad(P[AA], x, y, z), grad(P[BA], x - 1, y, z)),
-                lerp(u, grad(P[AB], x, y - 1, z), grad(P[BB], x - 1, y - 1, z))),
-           lerp(v, lerp(u, grad(P[AA + 1], x, y, z - 1), grad(P[BA + 1], x - 1, y, z - 1)),
-                lerp(u, grad(P[AB + 1], x, y - 1, z - 1), grad(P[BB + 1], x - 1, y - 1, z - 1))));
+           lerp(v, lerp(u, grad(AA, x, y, z), grad(BA, x - 1, y, z)),
+                lerp(u, grad(AB, x, y - 1, z), grad(BB, x - 1, y - 1, z))),
+           lerp(v, lerp(u, grad(AA + 1, x, y, z - 1), grad(BA + 1, x - 1, y, z - 1)),
+                lerp(u, grad(AB + 1, x, y - 1, z - 1), grad(BB + 1, x - 1, y - 1, z - 1))));
   return std::clamp(value, -1.0, 1.0);
 }
 

@@ -23,6 +23,12 @@ class SolidNoise {
 
  private:
   std::vector<int> perm_;  // 512 entries: a permutation of 0..255, twice
+  // The gradient each entry of perm_ picks (Perlin 2002, sect. 4), looked up in one step where
+  // a corner's hash would index the gradient table in a second.
+  struct Gradient {
+    double x, y, z;
+  };
+  std::vector<Gradient> gradient_of_;
   std::vector<Vec3> offsets_;  // per octave
   int octaves_;
   double lacunarity_, gain_;
