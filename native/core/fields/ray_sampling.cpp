@@ -116,7 +116,7 @@ __attribute__((target("avx2"))) int from_frame_avx2(const Vec3& t, const Vec3& b
   return k;
 }
 
-const bool kHasAvx2 = __builtin_cpu_supports("avx2");
+const bool kHasAvx2 = (__builtin_cpu_init(), __builtin_cpu_supports("avx2"));  // init: may run before main
 #endif
 
 // from_frame for count samples, four at a time with AVX2 or two at a time with SSE2: the same

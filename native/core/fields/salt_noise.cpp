@@ -26,12 +26,12 @@ constexpr std::uint64_t kOffsetStream = 0x73616c746full;       // "salto"
 constexpr double kSaltSpread = 0.40;
 
 // Quintic fade 6t^5 - 15t^4 + 10t^3 (Perlin 2002, sect. 3): C2, so no creases at cell faces.
-double fade(double t) { return t * t * t * (t * (t * 6 - 15) + 10); }
-double lerp(double t, double a, double b) { return a + t * (b - a); }
+[[gnu::always_inline]] inline double fade(double t) { return t * t * t * (t * (t * 6 - 15) + 10); }
+[[gnu::always_inline]] inline double lerp(double t, double a, double b) { return a + t * (b - a); }
 
 
 // Integer lattice cell and fraction of a coordinate; the cell wraps at 256, the period of the table.
-int lattice(double x, double& fraction) {
+[[gnu::always_inline]] inline int lattice(double x, double& fraction) {
   // Beyond 4e15 cells (a scale absurdly small for the mesh) the noise stays at the clamp, and the
   // fraction is taken from the clamped value so it stays in [0, 1).
   const double clamped = std::clamp(x, -4.0e15, 4.0e15);
@@ -65,7 +65,7 @@ SolidNoise::SolidNoise(std::uint64_t seed, int octaves, double lacunarity, doubl
   }
 }
 
-double SolidNoise::gradient(const Vec3& p) const {
+[[gnu::always_inline]] inline double SolidNoise::gradient_body(const Vec3& p) const {
   double x, y, z;
   const int X = lattice(p.x, x), Y = lattice(p.y, y), Z = lattice(p.z, z);
   const double u = fade(x), v = fade(y), w = fade(z);
@@ -85,18 +85,33 @@ double SolidNoise::gradient(const Vec3& p) const {
   return std::clamp(value, -1.0, 1.0);
 }
 
-double SolidNoise::fractal(const Vec3& p) const {
+[[gnu::always_inline]] inline double SolidNoise::fractal_body(const Vec3& p) const {
   // fBm: octave o at frequency lacunarity^o and amplitude gain^o, normalised by the amplitude
   // sum. Each octave is shifted by a fixed pseudo-random offset so the lattice zeros of the
   // octaves (gradient noise is 0 at integer points) do not line up at the origin.
   double sum = 0, amplitude = 1, frequency = 1, total = 0;
   for (int o = 0; o < octaves_; ++o) {
-    sum += amplitude * gradient(p * frequency + offsets_[static_cast<std::size_t>(o)]);
+    sum += amplitude * gradient_body(p * frequency + offsets_[static_cast<std::size_t>(o)]);
     total += amplitude;
     amplitude *= gain_;
     frequency *= lacunarity_;
   }
   return sum / total;
+}
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#define CORRODE_SALT_AVX2 1
+__attribute__((target("avx2"))) double SolidNoise::fractal_avx2(const Vec3& p) const { return fractal_body(p); }
+const bool kHasAvx2 = (__builtin_cpu_init(), __builtin_cpu_supports("avx2"));  // init: may run before main
+#endif
+
+double SolidNoise::gradient(const Vec3& p) const { return gradient_body(p); }
+
+double SolidNoise::fractal(const Vec3& p) const {
+#if defined(CORRODE_SALT_AVX2)
+  if (kHasAvx2) return fractal_avx2(p);
+#endif
+  return fractal_body(p);
 }
 
 VertexRow compute_salt(const SurfaceMesh& mesh, double scale, std::uint64_t seed,

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <vector>
 
 #include "core/mesh/shape_generators.h"
@@ -71,6 +72,27 @@ TEST(SaltNoise, GradientNoiseIsZeroOnTheLatticeAndBounded) {
     ASSERT_LE(g, 1.0);
     ASSERT_GE(f, -1.0);
     ASSERT_LE(f, 1.0);
+  }
+}
+
+TEST(SaltNoise, FractalIsTheSameOnEveryBuildOfIt) {
+  // fractal() runs an AVX2 build of its body where the CPU has one; gradient() is the baseline
+  // build. The fBm summed here from gradient() must give fractal()'s bits, far from the origin
+  // and beyond the lattice clamp (4e15 cells) too.
+  const SolidNoise noise(11);
+  Random random(11, 3);
+  for (int i = 0; i < 20000; ++i) {
+    const double reach = i % 3 == 0 ? 1e3 : (i % 3 == 1 ? 1e-2 : 1e16);
+    const Vec3 p{(random.uniform() - 0.5) * reach, (random.uniform() - 0.5) * reach, (random.uniform() - 0.5) * reach};
+    double sum = 0, amplitude = 1, frequency = 1, total = 0;
+    for (int o = 0; o < 5; ++o) {
+      sum += amplitude * noise.gradient(p * frequency + noise.octave_offset(o));
+      total += amplitude;
+      amplitude *= 0.5;
+      frequency *= 2.0;
+    }
+    const double expected = sum / total, got = noise.fractal(p);
+    ASSERT_EQ(std::memcmp(&expected, &got, sizeof got), 0) << i << ": " << expected << " against " << got;
   }
 }
 
