@@ -79,10 +79,7 @@ DifferentialAeration find_differential_aeration(const SurfaceMesh& mesh, const s
   // eta_f: the share of the hemisphere closed by geometry nearer than `distance` (sect. 3.1,
   // "proportion of solid angle corresponding to near faces"). One Random per face, keyed by its
   // index: the result does not depend on the thread count.
-  const double span = progress.end() - progress.begin();
-  Progress::Span ray_span(progress.progress(), progress.begin(), progress.begin() + 0.95 * span,
-                          progress.stage());
-  parallel_for_reporting(T, ray_span, [&](std::size_t t) {
+  parallel_for_reporting(T, progress.head(0.95), [&](std::size_t t) {
     if (mesh.is_degenerate(t)) return;
     const Triangle& tri = mesh.triangle(t);
     const Vec3& n = mesh.triangle_normal(t);
@@ -106,9 +103,7 @@ DifferentialAeration find_differential_aeration(const SurfaceMesh& mesh, const s
 
   // A face is aerated unevenly where eta jumps across it: |eta_f - eta_g| > jump for a face g
   // sharing a vertex ("varies strongly with respect to ... neighboring faces", sect. 3.1).
-  Progress::Span jump_span(progress.progress(), progress.begin() + 0.95 * span, progress.end(),
-                           progress.stage());
-  parallel_for_reporting(T, jump_span, [&](std::size_t t) {
+  parallel_for_reporting(T, progress.tail(0.95), [&](std::size_t t) {
     if (mesh.is_degenerate(t)) return;
     for (const std::uint32_t v : mesh.triangle(t))
       for (const std::uint32_t g : mesh.vertex_triangles(v))

@@ -44,9 +44,7 @@ TexelSurface::TexelSurface(const SurfaceMesh& mesh, std::span<const float> uvs, 
     if (!(std::fabs(uvs[i]) <= kMaxUv))
       throw InvalidInput("uv of triangle " + std::to_string(i / 6) + " is " +
                          (std::isfinite(uvs[i]) ? "beyond +-1e4" : "not finite"));
-  Progress::Span raster(progress.progress(), progress.begin(), progress.begin() + 0.4 * (progress.end() - progress.begin()),
-                        progress.stage());
-  coverage_ = rasterize_uvs(mesh, uvs, resolution, resolution, raster);
+  coverage_ = rasterize_uvs(mesh, uvs, resolution, resolution, progress.head(0.4));
   uvs_.resize(uvs.size());
   for (std::size_t i = 0; i < uvs.size(); ++i) uvs_[i] = uvs[i] * static_cast<float>(i % 2 == 0 ? coverage_.width : coverage_.height);
   build_texels(mesh);
