@@ -100,6 +100,13 @@ int repetitions(const Seconds& first) {
   return std::clamp(static_cast<int>(1.0 / std::max(first.wall, 1e-6)), 3, 15);
 }
 
+// The ray stages alternate with their replay, at least five pairs under a second: on this
+// host a stage's fastest of three still varied by 5 % from one process to the next (it makes
+// fresh buffers each time, the replay's are made untimed), which moved the ratio by as much.
+int ray_stage_repetitions(const Seconds& first) {
+  return first.wall > 1.0 ? 1 : std::max(5, repetitions(first));
+}
+
 // Tori of 2 * major * minor triangles (tube radius 0.35 of the ring radius), and a scene: the
 // 100k torus among four other generated objects that shadow it and bound its accessibility (a
 // sphere in its hole, a box beside it, an ellipsoid above, the ground plane under it).
@@ -246,7 +253,7 @@ std::vector<Row> run_case(const Case& c, const std::set<std::string>& stages, bo
     // Stage and replay alternate so that load from elsewhere falls on both alike.
     const Seconds first = timed(stage);
     r.peak_rss = peak_rss();
-    const int reps = repetitions(first);
+    const int reps = ray_stage_repetitions(first);
     r.time = r.raw = r.raw_occluded = kNever;
     for (int k = 0; k < reps; ++k) {
       r.time = fastest(r.time, timed(stage));
@@ -285,7 +292,7 @@ std::vector<Row> run_case(const Case& c, const std::set<std::string>& stages, bo
     };
     const Seconds first = timed(stage);
     r.peak_rss = peak_rss();
-    const int reps = repetitions(first);
+    const int reps = ray_stage_repetitions(first);
     r.time = r.raw = kNever;
     for (int rep = 0; rep < reps; ++rep) {
       r.time = fastest(r.time, timed(stage));
