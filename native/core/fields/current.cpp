@@ -57,7 +57,10 @@ struct Disk {
         intensity(current.intensity),
         sin_max(std::sqrt(std::max(0.0, 1.0 - cos_max * cos_max))),
         mean_cos((1.0 + cos_max) / 2.0),
-        cone(axis, cos_max, count, seed) {}
+        cone(axis, cos_max, count, seed) {
+    for (int k = 1; k <= 4; ++k)
+      for (int c = 0; c < k; ++c) class_sizes[k][c] = RaySharing::class_size(c, k, count);
+  }
   // When the whole disk lies behind the surface (angle(N, D0) >= 90 deg + theta_max), S = 1 for
   // every direction and F has the closed form I (N . D0) (1 + cos theta_max) / 2: the mean of
   // D . N over the disk, exact where the samples would only estimate it.
@@ -69,6 +72,9 @@ struct Disk {
   int count;
   double intensity, sin_max, mean_cos;
   ConeSampler cone;
+  // How many samples class c of k holds (RaySharing::class_size), for each k a plan gives (1 to
+  // 4): looked up where the first pass would divide by k for every vertex.
+  int class_sizes[5][4] = {};
 };
 
 // Every sample of every vertex traced (no sharing plan, or more samples than plans share).
@@ -288,7 +294,7 @@ std::vector<VertexRow> share_rays(const SurfaceMesh& mesh, const RayScene& scene
               if (faces_away(disk, normals[j])) continue;
               const ConeSampler::Vertex sampler = disk.cone.at(order[i]);
               const int k = frame.factor(i), own_class = frame.own_class(i);
-              for (int q = 0, own = RaySharing::class_size(own_class, k, disk.count); q < own; ++q) {
+              for (int q = 0, own = disk.class_sizes[k][own_class]; q < own; ++q) {
                 draws[m] = sampler.draw(own_class + q * k);
                 drawn_by[m++] = static_cast<std::uint8_t>(j);
               }
