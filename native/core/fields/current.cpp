@@ -9,6 +9,10 @@
 #include <optional>
 #include <string>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "core/fields/ray_sampling.h"
 #include "core/fields/progress_chunks.h"
 #include "core/fields/visit_frame.h"
@@ -154,6 +158,9 @@ struct BorrowedSamples {
       double weight;
       centres[s] = disk.cone.centre(s, weight);
       centre_terms[s] = weight * disk.intensity;
+      centre_x[s] = centres[s].x;
+      centre_y[s] = centres[s].y;
+      centre_z[s] = centres[s].z;
     }
     // A borrowed sample that the ring saw lit, or that faces away (still water), adds its term
     // times the cosine, w_s I (C_s . N): a set of them adds (sum w_s I C_s) . N. The sums over
@@ -169,6 +176,22 @@ struct BorrowedSamples {
     for (int k = 1; k <= 4; ++k)
       for (int s = 0; s < count; ++s) class_bits[k][s % k] |= std::uint64_t{1} << s;
   }
+  // Which samples face the surface of normal n at their cell's centre: bit s where C_s . n > 0
+  // (the same products and sums as dot()), two samples at a time where the CPU has SSE2.
+  std::uint64_t facing(const Vec3& n) const {
+    std::uint64_t bits = 0;
+#if defined(__SSE2__)
+    const __m128d nx = _mm_set1_pd(n.x), ny = _mm_set1_pd(n.y), nz = _mm_set1_pd(n.z);
+    for (int s = 0; s < count; s += 2) {  // a zero centre pads an odd count: never facing
+      const __m128d d = _mm_add_pd(_mm_add_pd(_mm_mul_pd(_mm_load_pd(centre_x + s), nx), _mm_mul_pd(_mm_load_pd(centre_y + s), ny)),
+                                   _mm_mul_pd(_mm_load_pd(centre_z + s), nz));
+      bits |= static_cast<std::uint64_t>(_mm_movemask_pd(_mm_cmpgt_pd(d, _mm_setzero_pd()))) << s;
+    }
+#else
+    for (int s = 0; s < count; ++s) bits |= static_cast<std::uint64_t>(dot(centres[s], n) > 0) << s;
+#endif
+    return bits;
+  }
   Vec3 weighted_sum(std::uint64_t set) const {
     Vec3 sum{0, 0, 0};
     for (int q = 0; q < nibbles; ++q) sum = sum + subset_sums[q][(set >> (4 * q)) & 15];
@@ -177,6 +200,8 @@ struct BorrowedSamples {
 
   int count, nibbles;
   Vec3 centres[kMaxSharedSamples];
+  alignas(16) double centre_x[kMaxSharedSamples] = {}, centre_y[kMaxSharedSamples] = {},
+                     centre_z[kMaxSharedSamples] = {};  // the same, coordinate by coordinate
   double centre_terms[kMaxSharedSamples];  // weight times intensity
   Vec3 subset_sums[kMaxSharedSamples / 4][16];
   std::uint64_t all;                   // the samples [0, count)
@@ -377,11 +402,7 @@ std::vector<VertexRow> share_rays(const SurfaceMesh& mesh, const RayScene& scene
             // Which samples face the surface at their cell's centre: all where the whole disk
             // is in front of it, else by the sign of each cosine.
             std::uint64_t facing = b.all;
-            if (!(dot(disk.axis, normal) > disk.sin_max)) {
-              facing = 0;
-              for (int s = 0; s < b.count; ++s)
-                facing |= static_cast<std::uint64_t>(dot(b.centres[s], normal) > 0) << s;
-            }
+            if (!(dot(disk.axis, normal) > disk.sin_max)) facing = b.facing(normal);
             // Borrowed samples facing the surface that no one in the ring traced are v's own
             // jittered rays, as without sharing; where the ring disagrees, S is the ring's mean;
             // the rest have S = 1 (lit for all that traced it, or still water) or S = 0.
