@@ -38,6 +38,7 @@
 #include "core/fields/curvature.h"
 #include "core/fields/environment_fields.h"
 #include "core/fields/ray_sharing.h"
+#include "core/fields/visit_frame.h"
 #include "core/fields/salt_noise.h"
 #include "core/mesh/mesh_arrays.h"
 #include "core/mesh/shape_generators.h"
@@ -234,9 +235,10 @@ std::vector<Row> run_case(const Case& c, const std::set<std::string>& stages, bo
   // And the rays the stages share on dense meshes (core/fields/ray_sharing.h), for the replays.
   const RaySharing sharing =
       order.empty() || !share_rays ? RaySharing{} : plan_ray_sharing(mesh, order, max_radius);
-  // The plan a stage makes for itself, as compute_environment_fields does (none without sharing).
-  const auto stage_plan = [&](std::span<const std::uint32_t> visit) {
-    return share_rays ? plan_ray_sharing(mesh, visit, max_radius) : RaySharing{};
+  // The plan a stage makes for itself, with the mesh's copy in the visiting order where it
+  // shares rays, as compute_environment_fields does (none without sharing).
+  const auto stage_plan = [&](std::span<const std::uint32_t> visit, std::optional<VisitFrame>& frame) {
+    return share_rays ? plan_ray_sharing(mesh, visit, max_radius, &frame) : RaySharing{};
   };
   if (want("accessibility")) {
     Row r = row("accessibility");
@@ -245,10 +247,11 @@ std::vector<Row> run_case(const Case& c, const std::set<std::string>& stages, bo
     // the stage (the fields make them once for every ray stage).
     auto stage = [&] {
       const LargeVector<std::uint32_t> visit = spatial_order(mesh);
-      const RaySharing plan = stage_plan(visit);
+      std::optional<VisitFrame> frame;
+      const RaySharing plan = stage_plan(visit, frame);
       field = compute_accessibility(mesh, *scene, max_radius, settings.accessibility_rays,
                                     settings.seed, span("accessibility"), visit,
-                                    share_rays ? &plan : nullptr);
+                                    share_rays ? &plan : nullptr, frame ? &*frame : nullptr);
     };
     // Stage and replay alternate so that load from elsewhere falls on both alike.
     const Seconds first = timed(stage);
@@ -286,9 +289,11 @@ std::vector<Row> run_case(const Case& c, const std::set<std::string>& stages, bo
     // compute_environment_fields does.
     auto stage = [&] {
       const LargeVector<std::uint32_t> visit = spatial_order(mesh);
-      const RaySharing plan = stage_plan(visit);
+      std::optional<VisitFrame> frame;
+      const RaySharing plan = stage_plan(visit, frame);
       fields = compute_currents(mesh, *scene, settings.currents, settings.current_samples, seeds,
-                                span("currents"), visit, share_rays ? &plan : nullptr);
+                                span("currents"), visit, share_rays ? &plan : nullptr,
+                                frame ? &*frame : nullptr);
     };
     const Seconds first = timed(stage);
     r.peak_rss = peak_rss();

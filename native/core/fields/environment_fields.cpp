@@ -147,12 +147,12 @@ EnvironmentFields compute_environment_fields(const SurfaceMesh& mesh,
   const LargeVector<std::uint32_t> order = spatial_order(mesh);  // for every ray stage
   // Dense regions share rays among neighbours at the fields' scale (ray_sharing.h), unless the
   // settings ask for every ray.
-  const RaySharing plan =
-      settings.share_rays ? plan_ray_sharing(mesh, order, fields.max_accessibility) : RaySharing{};
-  const RaySharing* sharing = settings.share_rays ? &plan : nullptr;
-  // The mesh's data in that order, for the ray stages where they share rays (visit_frame.h).
+  // With the plan, where it shares rays, the mesh's data in that order for the ray stages
+  // (visit_frame.h).
   std::optional<VisitFrame> frame;
-  if (sharing && plan.active()) frame.emplace(mesh, order, plan);
+  const RaySharing plan =
+      settings.share_rays ? plan_ray_sharing(mesh, order, fields.max_accessibility, &frame) : RaySharing{};
+  const RaySharing* sharing = settings.share_rays ? &plan : nullptr;
   const VisitFrame* shared_frame = frame ? &*frame : nullptr;
   fields.accessibility = compute_accessibility(mesh, scene, fields.max_accessibility,
                                                settings.accessibility_rays, settings.seed, span(1),

@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "core/fields/visit_frame.h"
 #include "core/util/errors.h"
 #include "core/util/random.h"
 
@@ -47,11 +49,72 @@ int vertex_factor(const SurfaceMesh& mesh, std::size_t v, double scale) {
   return sharing_factor(mean_ring_edge(mesh, v), scale);
 }
 
+// The colour vertex v takes: the one its already coloured neighbours hold least, their counts
+// as 16-bit fields of `held` (in registers, where an array's increments wait on each other; a
+// ring of 65536 of one colour would only change which colour v takes), ties broken from a hash
+// of v.
+int least_held_colour(std::uint64_t held, std::uint32_t v) {
+  const auto count_of = [&](int c) { return (held >> (16 * c)) & 0xffff; };
+  const int start = static_cast<int>(hash_combine(0, kColourStream, v) % kColours);
+  int best = start;
+  for (int j = 1; j < kColours; ++j) {
+    const int c = (start + j) % kColours;
+    if (count_of(c) < count_of(best)) best = c;
+  }
+  return best;
+}
+
+// Blocks of the order coloured in parallel, each in sequence, a vertex looking only at the
+// neighbours its block coloured before it: the same colours on any number of threads.
+void colour_from_mesh(const SurfaceMesh& mesh, std::span<const std::uint32_t> order, LargeVector<std::uint8_t>& colour) {
+  const std::size_t n = order.size();
+  LargeVector<std::uint32_t> rank(n);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t i = r.begin(); i != r.end(); ++i) rank[order[i]] = static_cast<std::uint32_t>(i);
+  });
+  const std::size_t blocks = (n + kColourBlock - 1) / kColourBlock;
+  tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
+    const std::size_t first = b * kColourBlock, stop = std::min(n, first + kColourBlock);
+    for (std::size_t i = first; i < stop; ++i) {
+      const std::uint32_t v = order[i];
+      std::uint64_t held = 0;  // of the ring's vertices coloured before v: rank[u] in [first, i)
+      for (std::uint32_t u : mesh.vertex_neighbours(v))
+        held += static_cast<std::uint64_t>(rank[u] - first < i - first) << (16 * colour[u]);
+      colour[v] = static_cast<std::uint8_t>(least_held_colour(held, v));
+    }
+  });
+}
+
+// The same colours from the frame's rings (places in the order) into a row by place, read and
+// written in sequence where the mesh's rows are read at random. Another block's entries are
+// read while that block is coloured, and counted for nothing: relaxed atomic loads and stores.
+void colour_from_frame(const VisitFrame& frame, std::span<const std::uint32_t> order, LargeVector<std::uint8_t>& colour) {
+  const std::size_t n = order.size();
+  LargeVector<std::uint8_t> by_place(n);
+  std::fill(by_place.begin(), by_place.end(), std::uint8_t{0});
+  const std::size_t blocks = (n + kColourBlock - 1) / kColourBlock;
+  tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
+    const std::size_t first = b * kColourBlock, stop = std::min(n, first + kColourBlock);
+    for (std::size_t i = first; i < stop; ++i) {
+      std::uint64_t held = 0;
+      for (std::uint32_t r : frame.ring(i)) {
+        const std::uint8_t c = std::atomic_ref<std::uint8_t>(by_place[r]).load(std::memory_order_relaxed);
+        held += static_cast<std::uint64_t>(r - first < i - first) << (16 * c);
+      }
+      const auto c = static_cast<std::uint8_t>(least_held_colour(held, order[i]));
+      std::atomic_ref<std::uint8_t>(by_place[i]).store(c, std::memory_order_relaxed);
+      colour[order[i]] = c;
+    }
+  });
+}
+
 }  // namespace
 
-RaySharing plan_ray_sharing(const SurfaceMesh& mesh, std::span<const std::uint32_t> order, double scale) {
+RaySharing plan_ray_sharing(const SurfaceMesh& mesh, std::span<const std::uint32_t> order, double scale,
+                            std::optional<VisitFrame>* frame) {
   const std::size_t n = mesh.vertex_count();
   if (order.size() != n) throw InvalidInput("ray sharing: the visiting order needs one entry per vertex");
+  if (frame) frame->reset();
   RaySharing plan;
   plan.factor.assign(n, 1);
   plan.colour.assign(n, 0);
@@ -61,34 +124,13 @@ RaySharing plan_ray_sharing(const SurfaceMesh& mesh, std::span<const std::uint32
   });
   plan.any_shared = std::any_of(plan.factor.begin(), plan.factor.end(), [](std::uint8_t k) { return k > 1; });
   if (!plan.any_shared) return plan;
-  // Blocks of the order coloured in parallel, each in sequence, a vertex looking only at the
-  // neighbours its block coloured before it: the same colours on any number of threads.
-  LargeVector<std::uint32_t> rank(n);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t i = r.begin(); i != r.end(); ++i) rank[order[i]] = static_cast<std::uint32_t>(i);
-  });
-  LargeVector<std::uint8_t>& colour = plan.colour;
-  const std::size_t blocks = (n + kColourBlock - 1) / kColourBlock;
-  tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
-    const std::size_t first = b * kColourBlock, stop = std::min(n, first + kColourBlock);
-    for (std::size_t i = first; i < stop; ++i) {
-      const std::uint32_t v = order[i];
-      // How many of the ring's vertices coloured before v hold each colour, as 16-bit counts
-      // in one word (in registers, where an array's increments wait on each other; a ring of
-      // 65536 of one colour would only change which colour v takes): rank[u] in [first, i).
-      std::uint64_t held = 0;
-      for (std::uint32_t u : mesh.vertex_neighbours(v))
-        held += static_cast<std::uint64_t>(rank[u] - first < i - first) << (16 * colour[u]);
-      const auto count_of = [&](int c) { return (held >> (16 * c)) & 0xffff; };
-      const int start = static_cast<int>(hash_combine(0, kColourStream, v) % kColours);
-      int best = start;
-      for (int j = 1; j < kColours; ++j) {
-        const int c = (start + j) % kColours;
-        if (count_of(c) < count_of(best)) best = c;
-      }
-      colour[v] = static_cast<std::uint8_t>(best);
-    }
-  });
+  if (!frame) {
+    colour_from_mesh(mesh, order, plan.colour);
+    return plan;
+  }
+  VisitFrame& copy = frame->emplace(mesh, order);  // refuses an order that is no permutation
+  colour_from_frame(copy, order, plan.colour);
+  copy.set_plan(plan, order);
   return plan;
 }
 

@@ -19,6 +19,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -26,6 +27,8 @@
 #include "core/util/large_buffer.h"
 
 namespace corrode {
+
+class VisitFrame;
 
 // Fields with more samples per vertex than this trace them all (their callers asked for precision).
 inline constexpr int kMaxSharedSamples = 64;
@@ -62,7 +65,11 @@ struct RaySharing {
 // stages' visiting order) so that each vertex takes the colour its already coloured neighbours
 // hold least, which spreads the classes over every ring (ties broken by a hash of the vertex).
 // Deterministic, whatever the threads. No sharing anywhere when scale <= 0.
-RaySharing plan_ray_sharing(const SurfaceMesh& mesh, std::span<const std::uint32_t> order, double scale);
+// With `frame`, where the plan shares rays, it also makes the mesh's copy in that order
+// (visit_frame.h) for the ray stages, and colours from its rings, which it reads in sequence:
+// the same plan, in half the time on the 1M torus. Left empty where nothing is shared.
+RaySharing plan_ray_sharing(const SurfaceMesh& mesh, std::span<const std::uint32_t> order, double scale,
+                            std::optional<VisitFrame>* frame = nullptr);
 
 // The share of all samples that vertices trace themselves in their first pass, for the plan's
 // description (1 without sharing).

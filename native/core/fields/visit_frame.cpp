@@ -15,13 +15,16 @@ constexpr std::size_t kGrain = std::size_t{1} << 14;
 }  // namespace
 
 VisitFrame::VisitFrame(const SurfaceMesh& mesh, std::span<const std::uint32_t> order,
-                       const RaySharing& plan) {
+                       const RaySharing& plan)
+    : VisitFrame(mesh, order) {
+  set_plan(plan, order);
+}
+
+VisitFrame::VisitFrame(const SurfaceMesh& mesh, std::span<const std::uint32_t> order) {
   const std::size_t n = mesh.vertex_count();
   if (order.size() != n)
     throw InvalidInput("visit order: " + std::to_string(order.size()) + " entries for " +
                        std::to_string(n) + " vertices");
-  if (plan.factor.size() != n || plan.colour.size() != n)
-    throw InvalidInput("ray sharing: the plan is for another mesh");
   // Each vertex's position in the order; a vertex left without one means the order repeats
   // another (relaxed atomic stores: a repeated vertex is written twice, and refused below).
   const std::uint32_t none = static_cast<std::uint32_t>(n);
@@ -47,6 +50,36 @@ VisitFrame::VisitFrame(const SurfaceMesh& mesh, std::span<const std::uint32_t> o
   factor_.resize(n);
   own_class_.resize(n);
   ring_start_.resize(n + 1);
+  parallel_blocks(n, kGrain, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i != end; ++i) {
+      const std::size_t v = order[i];
+      factor_[i] = 1;
+      own_class_[i] = 0;
+      const Vec3& position = mesh.position(v);
+      const Vec3& normal = mesh.vertex_normal(v);
+      positions_[i] = {position.x, position.y, position.z};
+      normals_[i] = {normal.x, normal.y, normal.z};
+      ring_start_[i + 1] = mesh.vertex_neighbours(v).size();
+    }
+  });
+  ring_start_[0] = 0;
+  for (std::size_t i = 0; i < n; ++i) ring_start_[i + 1] += ring_start_[i];
+  ring_.resize(ring_start_[n]);
+  parallel_blocks(n, kGrain, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i != end; ++i) {
+      std::uint32_t* out = ring_.data() + ring_start_[i];
+      for (std::uint32_t u : mesh.vertex_neighbours(order[i])) *out++ = rank[u];
+    }
+  });
+}
+
+void VisitFrame::set_plan(const RaySharing& plan, std::span<const std::uint32_t> order) {
+  const std::size_t n = size();
+  if (plan.factor.size() != n || plan.colour.size() != n)
+    throw InvalidInput("ray sharing: the plan is for another mesh");
+  if (order.size() != n)
+    throw InvalidInput("visit order: " + std::to_string(order.size()) + " entries for a frame of " +
+                       std::to_string(n) + " vertices");
   std::atomic<bool> factors_valid{true};
   parallel_blocks(n, kGrain, [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i != end; ++i) {
@@ -59,23 +92,9 @@ VisitFrame::VisitFrame(const SurfaceMesh& mesh, std::span<const std::uint32_t> o
         factor_[i] = plan.factor[v];
         own_class_[i] = static_cast<std::uint8_t>(plan.colour[v] % plan.factor[v]);
       }
-      const Vec3& position = mesh.position(v);
-      const Vec3& normal = mesh.vertex_normal(v);
-      positions_[i] = {position.x, position.y, position.z};
-      normals_[i] = {normal.x, normal.y, normal.z};
-      ring_start_[i + 1] = mesh.vertex_neighbours(v).size();
     }
   });
   if (!factors_valid) throw InvalidInput("ray sharing: the plan has a factor outside 1 to 4");
-  ring_start_[0] = 0;
-  for (std::size_t i = 0; i < n; ++i) ring_start_[i + 1] += ring_start_[i];
-  ring_.resize(ring_start_[n]);
-  parallel_blocks(n, kGrain, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i != end; ++i) {
-      std::uint32_t* out = ring_.data() + ring_start_[i];
-      for (std::uint32_t u : mesh.vertex_neighbours(order[i])) *out++ = rank[u];
-    }
-  });
 }
 
 const VisitFrame& visit_frame(const SurfaceMesh& mesh, std::span<const std::uint32_t> order,

@@ -21,6 +21,9 @@ class VisitFrame {
  public:
   // order: a permutation of the mesh's vertices (else InvalidInput); plan: made for this mesh.
   VisitFrame(const SurfaceMesh& mesh, std::span<const std::uint32_t> order, const RaySharing& plan);
+  // The positions, normals and rings alone, for plan_ray_sharing to colour its plan from (it
+  // then sets the plan's entries here); every vertex reads factor 1, class 0 until then.
+  VisitFrame(const SurfaceMesh& mesh, std::span<const std::uint32_t> order);
 
   std::size_t size() const { return normals_.size(); }
   // Of vertex order[i]: its position, normal, one-ring (as places in the order, in the mesh's
@@ -34,6 +37,11 @@ class VisitFrame {
   int own_class(std::size_t i) const { return own_class_[i]; }  // colour mod factor
 
  private:
+  friend RaySharing plan_ray_sharing(const SurfaceMesh& mesh, std::span<const std::uint32_t> order,
+                                     double scale, std::optional<VisitFrame>* frame);
+  // The plan's entries: plan made for this mesh, order the one the frame was made in.
+  void set_plan(const RaySharing& plan, std::span<const std::uint32_t> order);
+
   struct Triple {  // no initialiser, so that the rows are not zero-filled before they are written
     double x, y, z;
     Vec3 vec() const { return {x, y, z}; }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <optional>
 #include <vector>
 
 #include "core/fields/accessibility.h"
@@ -37,6 +38,44 @@ TEST(VisitFrame, HoldsEachVertexsDataAtItsPlaceInTheOrder) {
     const auto got = frame.ring(i);
     ASSERT_TRUE(std::equal(got.begin(), got.end(), want.begin(), want.end())) << "vertex " << v;
   }
+}
+
+TEST(VisitFrame, PlanMadeWithTheFrameIsThePlanAndFrameMadeApart) {
+  // The plan coloured from the frame's rings: the same factors and colours as from the mesh's,
+  // and the frame the one made from that plan; on a torus in ring order and renumbered at random.
+  for (const SurfaceMesh& mesh : {shapes::torus(1.0, 0.35, 240, 96),
+                                  shapes::with_shuffled_vertices(shapes::torus(1.0, 0.35, 240, 96))}) {
+    const LargeVector<std::uint32_t> order = spatial_order(mesh);
+    const double cap = 0.05 * mesh.bounding_diagonal();
+    const RaySharing apart = plan_ray_sharing(mesh, order, cap);
+    ASSERT_TRUE(apart.active());
+    std::optional<VisitFrame> frame;
+    const RaySharing with = plan_ray_sharing(mesh, order, cap, &frame);
+    EXPECT_EQ(with.factor, apart.factor);
+    EXPECT_EQ(with.colour, apart.colour);
+    ASSERT_TRUE(frame.has_value());
+    const VisitFrame expected(mesh, order, apart);
+    ASSERT_EQ(frame->size(), expected.size());
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+      ASSERT_EQ(frame->factor(i), expected.factor(i)) << i;
+      ASSERT_EQ(frame->own_class(i), expected.own_class(i)) << i;
+      ASSERT_EQ(frame->position(i).x, expected.position(i).x) << i;
+      const auto a = frame->ring(i), b = expected.ring(i);
+      ASSERT_TRUE(std::equal(a.begin(), a.end(), b.begin(), b.end())) << i;
+    }
+  }
+  // Nothing shared (a coarse torus at a small scale): no frame. An order that is no
+  // permutation is refused.
+  const SurfaceMesh coarse = shapes::torus(1.0, 0.35, 24, 12);
+  const LargeVector<std::uint32_t> coarse_order = spatial_order(coarse);
+  std::optional<VisitFrame> frame;
+  EXPECT_FALSE(plan_ray_sharing(coarse, coarse_order, 0.01, &frame).active());
+  EXPECT_FALSE(frame.has_value());
+  const SurfaceMesh torus = shapes::torus(1.0, 0.35, 240, 96);
+  const LargeVector<std::uint32_t> torus_order = spatial_order(torus);
+  std::vector<std::uint32_t> repeated(torus_order.begin(), torus_order.end());
+  repeated[2] = repeated[1];
+  EXPECT_THROW(plan_ray_sharing(torus, repeated, 0.05 * torus.bounding_diagonal(), &frame), InvalidInput);
 }
 
 TEST(VisitFrame, RefusesAnOrderThatIsNoPermutationAndAForeignPlan) {
