@@ -222,7 +222,7 @@ ConeSampler::Vertex ConeSampler::at(std::size_t vertex) const {
   return Vertex(*this, stream_hash(key_, vertex));
 }
 
-void ConeSampler::polar(std::uint64_t state, int i, double& cos_theta, double& turns,
+[[gnu::always_inline]] inline void ConeSampler::polar(std::uint64_t state, int i, double& cos_theta, double& turns,
                         double& weight) const {
   // Both jitters from one 64-bit draw: 32 bits each is ample inside a grid cell.
   const std::uint64_t bits = nth_bits(state, 1 + static_cast<std::uint64_t>(i));
@@ -231,7 +231,7 @@ void ConeSampler::polar(std::uint64_t state, int i, double& cos_theta, double& t
            static_cast<double>(bits & 0xffffffffull) * k2pow32, cos_theta, turns, weight);
 }
 
-void ConeSampler::polar_at(int i, double u, double v, double& cos_theta, double& turns,
+[[gnu::always_inline]] inline void ConeSampler::polar_at(int i, double u, double v, double& cos_theta, double& turns,
                            double& weight) const {
   const bool long_row = i < long_cells_;
   const int cols = long_row ? long_row_ : short_row_;
