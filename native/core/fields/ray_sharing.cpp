@@ -66,29 +66,13 @@ int least_held_colour(std::uint64_t held, std::uint32_t v) {
 
 // Blocks of the order coloured in parallel, each in sequence, a vertex looking only at the
 // neighbours its block coloured before it: the same colours on any number of threads.
-void colour_from_mesh(const SurfaceMesh& mesh, std::span<const std::uint32_t> order, LargeVector<std::uint8_t>& colour) {
-  const std::size_t n = order.size();
-  LargeVector<std::uint32_t> rank(n);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t i = r.begin(); i != r.end(); ++i) rank[order[i]] = static_cast<std::uint32_t>(i);
-  });
-  const std::size_t blocks = (n + kColourBlock - 1) / kColourBlock;
-  tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
-    const std::size_t first = b * kColourBlock, stop = std::min(n, first + kColourBlock);
-    for (std::size_t i = first; i < stop; ++i) {
-      const std::uint32_t v = order[i];
-      std::uint64_t held = 0;  // of the ring's vertices coloured before v: rank[u] in [first, i)
-      for (std::uint32_t u : mesh.vertex_neighbours(v))
-        held += static_cast<std::uint64_t>(rank[u] - first < i - first) << (16 * colour[u]);
-      colour[v] = static_cast<std::uint8_t>(least_held_colour(held, v));
-    }
-  });
-}
-
-// The same colours from the frame's rings (places in the order) into a row by place, read and
-// written in sequence where the mesh's rows are read at random. Another block's entries are
-// read while that block is coloured, and counted for nothing: relaxed atomic loads and stores.
-void colour_from_frame(const VisitFrame& frame, std::span<const std::uint32_t> order, LargeVector<std::uint8_t>& colour) {
+// ring_places(i, visit) calls visit(r) with the place in the order of each of order[i]'s
+// neighbours, in the mesh's order of neighbours. Colours are kept by place as well; another
+// block's entries are read while that block is coloured, and counted for nothing (relaxed
+// atomic loads and stores).
+template <class RingPlaces>
+void colour_in_order(std::span<const std::uint32_t> order, RingPlaces&& ring_places,
+                     LargeVector<std::uint8_t>& colour) {
   const std::size_t n = order.size();
   LargeVector<std::uint8_t> by_place(n);
   std::fill(by_place.begin(), by_place.end(), std::uint8_t{0});
@@ -96,16 +80,35 @@ void colour_from_frame(const VisitFrame& frame, std::span<const std::uint32_t> o
   tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
     const std::size_t first = b * kColourBlock, stop = std::min(n, first + kColourBlock);
     for (std::size_t i = first; i < stop; ++i) {
-      std::uint64_t held = 0;
-      for (std::uint32_t r : frame.ring(i)) {
+      std::uint64_t held = 0;  // of the ring's vertices coloured before order[i]: places in [first, i)
+      ring_places(i, [&](std::uint32_t r) {
         const std::uint8_t c = std::atomic_ref<std::uint8_t>(by_place[r]).load(std::memory_order_relaxed);
         held += static_cast<std::uint64_t>(r - first < i - first) << (16 * c);
-      }
+      });
       const auto c = static_cast<std::uint8_t>(least_held_colour(held, order[i]));
       std::atomic_ref<std::uint8_t>(by_place[i]).store(c, std::memory_order_relaxed);
       colour[order[i]] = c;
     }
   });
+}
+
+// The rings' places from the mesh's rows, through each vertex's place in the order.
+void colour_from_mesh(const SurfaceMesh& mesh, std::span<const std::uint32_t> order, LargeVector<std::uint8_t>& colour) {
+  const std::size_t n = order.size();
+  LargeVector<std::uint32_t> rank(n);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t i = r.begin(); i != r.end(); ++i) rank[order[i]] = static_cast<std::uint32_t>(i);
+  });
+  colour_in_order(order, [&](std::size_t i, auto&& visit) {
+    for (std::uint32_t u : mesh.vertex_neighbours(order[i])) visit(rank[u]);
+  }, colour);
+}
+
+// The same from the frame's rings, read in sequence where the mesh's rows are read at random.
+void colour_from_frame(const VisitFrame& frame, std::span<const std::uint32_t> order, LargeVector<std::uint8_t>& colour) {
+  colour_in_order(order, [&](std::size_t i, auto&& visit) {
+    for (std::uint32_t r : frame.ring(i)) visit(r);
+  }, colour);
 }
 
 }  // namespace

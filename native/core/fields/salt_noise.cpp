@@ -29,7 +29,6 @@ constexpr double kSaltSpread = 0.40;
 [[gnu::always_inline]] inline double fade(double t) { return t * t * t * (t * (t * 6 - 15) + 10); }
 [[gnu::always_inline]] inline double lerp(double t, double a, double b) { return a + t * (b - a); }
 
-
 // Integer lattice cell and fraction of a coordinate; the cell wraps at 256, the period of the table.
 [[gnu::always_inline]] inline int lattice(double x, double& fraction) {
   // Beyond 4e15 cells (a scale absurdly small for the mesh) the noise stays at the clamp, and the
