@@ -3,6 +3,7 @@
 #include <isa-l/igzip_lib.h>
 #include <zlib.h>
 
+#include <algorithm>
 #include <new>
 #include <stdexcept>
 
@@ -46,6 +47,9 @@ void deflate_with_igzip(const unsigned char* data, std::size_t size, bool last, 
   // Incompressible input grows by a stored block's header per 64 KiB at most.
   std::vector<unsigned char>& output = scratch_output(size + size / 1024 + 1024);
   std::vector<unsigned char>& level_buffer = igzip_level_buffer(level);
+  // Zeroed too: what the thread's earlier pieces left in it (igzip's hash tables) must not reach
+  // this piece's bytes, or they would depend on which thread took which piece.
+  std::fill(level_buffer.begin(), level_buffer.end(), static_cast<unsigned char>(0));
   // Zeroed first: isal_deflate_stateless_init sets only some fields, and igzip reads others
   // (valgrind: "depends on uninitialised value" from this stack object). What an earlier call on
   // the thread had left there then changed the bytes of the next pieces.
