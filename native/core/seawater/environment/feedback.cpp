@@ -70,7 +70,7 @@ TendencyFeedback TendencyFeedback::for_mesh(const SurfaceMesh& mesh,
 }
 
 void TendencyFeedback::reset() {
-  for (auto& field : reduction_) field.assign(positions_.size(), 0.0);
+  for (auto& field : reduction_) std::vector<double>().swap(field);
 }
 
 void TendencyFeedback::contributions(const RustEvent& event, std::vector<Contribution>& out,
@@ -136,21 +136,20 @@ void TendencyFeedback::apply(std::span<const RustEvent> events) {
     });
     for (std::size_t i = 0; i < count; ++i) {
       auto& field = reduction_[static_cast<std::size_t>(sorted[first + i].type) - 1];
+      if (field.empty()) field.assign(n, 0.0);
       for (const auto& c : parts[i]) field[c.node] += c.amount;
     }
   }
 }
 
-std::vector<float> TendencyFeedback::current_tendency(RustType type,
-                                                      std::span<const float> base) const {
-  if (base.size() != positions_.size())
-    throw InvalidInput("tendency feedback: base tendency has " + std::to_string(base.size()) +
+void TendencyFeedback::lower(RustType type, std::span<float> tendency) const {
+  if (tendency.size() != positions_.size())
+    throw InvalidInput("tendency feedback: base tendency has " + std::to_string(tendency.size()) +
                        " values for " + std::to_string(positions_.size()) + " nodes");
-  const auto& r = reduction(type);
-  std::vector<float> out(base.size());
-  for (std::size_t i = 0; i < base.size(); ++i)
-    out[i] = static_cast<float>(static_cast<double>(base[i]) - r[i]);
-  return out;
+  const auto r = reduction(type);
+  if (r.empty()) return;  // no reduction yet: the base is in force
+  for (std::size_t i = 0; i < tendency.size(); ++i)
+    tendency[i] = static_cast<float>(static_cast<double>(tendency[i]) - r[i]);
 }
 
 }  // namespace corrode

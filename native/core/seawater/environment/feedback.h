@@ -73,17 +73,21 @@ class TendencyFeedback {
   // listed twice contributes twice. Throws InvalidInput for an out-of-range node.
   void apply(std::span<const RustEvent> events);
 
-  // Accumulated reduction of T_type at `node` (>= 0).
+  // Accumulated reduction of T_type at `node` (>= 0; `node` < node_count()).
   double reduction(RustType type, std::size_t node) const {
-    return reduction_[static_cast<std::size_t>(type) - 1][node];
+    const auto& r = reduction_[static_cast<std::size_t>(type) - 1];
+    return r.empty() ? 0.0 : r[node];
   }
-  const std::vector<double>& reduction(RustType type) const {
+  // Every node's, or none while no rust of the type has formed (a type's row is made by its
+  // first rust: most runs never crack).
+  std::span<const double> reduction(RustType type) const {
     return reduction_[static_cast<std::size_t>(type) - 1];
   }
 
-  // The tendency in force: base tendency (from tendency.h, for the current in force) minus the
-  // accumulated reduction. `base` must have node_count() entries.
-  std::vector<float> current_tendency(RustType type, std::span<const float> base) const;
+  // The tendency in force, in place: `tendency` holds the base tendency (from tendency.h, for the
+  // current in force) and gets the accumulated reduction taken off. It must have node_count()
+  // entries.
+  void lower(RustType type, std::span<float> tendency) const;
 
   // Forgets every reduction.
   void reset();

@@ -40,9 +40,16 @@ TEST(Feedback, NewRustyVertexDropsByExactlyTheStrength) {
   EXPECT_DOUBLE_EQ(fb.reduction(RustType::Hematite, p), 0.25);
   // Only the rust's own type is touched.
   EXPECT_DOUBLE_EQ(fb.reduction(RustType::Magnetite, p), 0.0);
-  std::vector<float> base(mesh.vertex_count(), 0.75f);
-  const auto t = fb.current_tendency(RustType::Hematite, base);
+  EXPECT_TRUE(fb.reduction(RustType::Magnetite).empty());  // no row before its first rust
+  EXPECT_EQ(fb.reduction(RustType::Hematite).size(), mesh.vertex_count());
+  std::vector<float> t(mesh.vertex_count(), 0.75f);
+  fb.lower(RustType::Hematite, t);
   EXPECT_FLOAT_EQ(t[p], 0.5f);
+  std::vector<float> untouched(mesh.vertex_count(), 0.75f);
+  fb.lower(RustType::Magnetite, untouched);
+  EXPECT_EQ(untouched, std::vector<float>(mesh.vertex_count(), 0.75f));
+  fb.reset();
+  EXPECT_TRUE(fb.reduction(RustType::Hematite).empty());
 }
 
 TEST(Feedback, FallsOffWithDistanceAndVanishesBeyondTheRadius) {
@@ -100,7 +107,7 @@ TEST(Feedback, TwoRustsAddAndOrderDoesNotMatter) {
   auto shuffled = TendencyFeedback::for_mesh(mesh, settings);
   shuffled.apply(events);
   for (const RustType t : {RustType::Deposit, RustType::Crack})
-    EXPECT_EQ(forward.reduction(t), shuffled.reduction(t));  // bit-identical
+    EXPECT_TRUE(std::ranges::equal(forward.reduction(t), shuffled.reduction(t)));  // bit-identical
 }
 
 TEST(Feedback, AccumulatesOverSteps) {
@@ -165,7 +172,8 @@ TEST(Feedback, RefusesBadInput) {
   auto fb = TendencyFeedback::for_mesh(mesh, FeedbackSettings::uniform(0.1, 0.1));
   const auto n = static_cast<std::uint32_t>(mesh.vertex_count());
   EXPECT_THROW(fb.apply(std::vector<RustEvent>{{n, RustType::Pit}}), InvalidInput);
-  EXPECT_THROW(fb.current_tendency(RustType::Pit, std::vector<float>(3, 0.f)), InvalidInput);
+  std::vector<float> short_row(3, 0.f);
+  EXPECT_THROW(fb.lower(RustType::Pit, short_row), InvalidInput);
   const std::vector<Vec3> positions = {{0, 0, 0}};
   EXPECT_THROW(TendencyFeedback(positions, std::vector<std::size_t>{0, 1},
                                 std::vector<std::uint32_t>{5}, FeedbackSettings::uniform(0.1, 1)),

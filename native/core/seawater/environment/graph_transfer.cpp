@@ -17,12 +17,14 @@ NodeToVertexTransfer::NodeToVertexTransfer(const SurfaceMesh& mesh, const Surfac
   if (!(radius_factor >= 0.5 && radius_factor <= 4))
     throw InvalidInput("graph transfer: radius_factor must lie in [0.5, 4]");
   if (graph.node_count() == 0) throw InvalidInput("graph transfer: the graph has no nodes");
+  graph.check_mesh(mesh);
   const double radius = radius_factor * graph.spacing();
   const double min_dot = graph.settings().min_normal_dot;
   const auto& positions = graph.positions();
-  const auto& normals = graph.normals();
+  const auto& node_triangles = graph.triangles();  // a node's normal is its triangle's
   const Vec3 pad(radius, radius, radius);
   PointGrid grid(mesh.bounds_min() - pad, mesh.bounds_max() + pad, graph.spacing());
+  grid.reserve(positions.size());
   for (std::size_t i = 0; i < positions.size(); ++i)
     grid.insert(static_cast<std::uint32_t>(i), positions[i]);
   const double far = 2 * mesh.bounding_diagonal() + 4 * radius;
@@ -36,7 +38,7 @@ NodeToVertexTransfer::NodeToVertexTransfer(const SurfaceMesh& mesh, const Surfac
       const Vec3& p = mesh.position(v);
       const Vec3& n = mesh.vertex_normal(v);
       const bool has_normal = length_squared(n) > 0;
-      const auto same_side = [&](std::uint32_t i) { return !has_normal || dot(n, normals[i]) > min_dot; };
+      const auto same_side = [&](std::uint32_t i) { return !has_normal || dot(n, mesh.triangle_normal(node_triangles[i])) > min_dot; };
       // Calls add(node, weight) for the row's nodes in a fixed order; returns their count.
       const auto smooth_row = [&](auto&& add) {
         std::size_t count = 0;

@@ -28,7 +28,8 @@ namespace corrode {
 
 class NodeToVertexTransfer {
  public:
-  // `radius_factor` in [0.5, 4], default 2. Throws InvalidInput otherwise or for an empty graph.
+  // `radius_factor` in [0.5, 4], default 2. Throws InvalidInput otherwise, for an empty graph or
+  // for a graph not built on `mesh`.
   NodeToVertexTransfer(const SurfaceMesh& mesh, const SurfaceGraph& graph,
                        double radius_factor = 2.0);
 

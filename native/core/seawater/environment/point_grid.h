@@ -33,6 +33,12 @@ class PointGrid {
     block_.assign(static_cast<std::size_t>(block_dims_[0] * block_dims_[1] * block_dims_[2]), -1);
   }
 
+  // Room for `points` insertions without growing.
+  void reserve(std::size_t points) {
+    ids_.reserve(points);
+    next_.reserve(points);
+  }
+
   // Adds point `id` at p (ids may repeat or come in any order).
   void insert(std::uint32_t id, const Vec3& p) {
     std::int32_t& head = head_for_insert(coord(p, 0), coord(p, 1), coord(p, 2));

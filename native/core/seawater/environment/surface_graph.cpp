@@ -53,8 +53,7 @@ SurfaceGraph::SurfaceGraph(const SurfaceMesh& mesh, const SurfaceGraphSettings& 
                                    : mesh.bounding_diagonal() * settings_.diagonal_fraction;
   if (!(spacing_ > 0)) throw InvalidInput("surface graph: the mesh has no extent");
   sample(mesh);
-  const Vec3 pad(spacing_, spacing_, spacing_);
-  connect(mesh.bounds_min() - pad, mesh.bounds_max() + pad);
+  connect(mesh);
 }
 
 void SurfaceGraph::sample(const SurfaceMesh& mesh) {
@@ -109,71 +108,120 @@ void SurfaceGraph::sample(const SurfaceMesh& mesh) {
     grid.for_each_near(position, spacing_, [&](std::uint32_t s) {
       if (blocked) return;
       if (length_squared(positions_[s] - position) < h2 &&
-          surface_samples_linked(position, n, positions_[s], normals_[s], settings_))
+          surface_samples_linked(position, n, positions_[s], mesh.triangle_normal(triangles_[s]), settings_))
         blocked = true;
     });
     if (blocked) return;
     const auto id = static_cast<std::uint32_t>(positions_.size());
     positions_.push_back(position);
-    normals_.push_back(n);
     triangles_.push_back(cand.triangle);
-    barycentric_.push_back({1 - b1 - b2, b1, b2});
+    barycentric_.push_back({b1, b2});
     grid.insert(id, position);
   });
   // The node arrays grew by doubling; they live as long as the graph.
   positions_.shrink_to_fit();
-  normals_.shrink_to_fit();
   triangles_.shrink_to_fit();
   barycentric_.shrink_to_fit();
 }
 
-void SurfaceGraph::connect(const Vec3& lo, const Vec3& hi) {
+void SurfaceGraph::connect(const SurfaceMesh& mesh) {
   const std::size_t n = positions_.size();
-  PointGrid grid(lo, hi, spacing_);
+  const Vec3 pad(spacing_, spacing_, spacing_);
+  PointGrid grid(mesh.bounds_min() - pad, mesh.bounds_max() + pad, spacing_);
+  grid.reserve(n);
   for (std::size_t i = 0; i < n; ++i) grid.insert(static_cast<std::uint32_t>(i), positions_[i]);
 
+  constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
   const double r_edge = settings_.edge_radius * spacing_;
   const double r_fallback = std::max(r_edge, kFallbackRadius * spacing_);
-  std::vector<std::vector<std::uint32_t>> rows(n);
-  std::vector<std::uint32_t> fallback(n, std::numeric_limits<std::uint32_t>::max());
-  tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) {
+  // Calls add(j) for node i's edges (linked nodes closer than r_edge) in the grid's fixed order;
+  // returns its nearest linked node within r_fallback (kNone: none).
+  const auto edges_of = [&](std::size_t i, auto&& add) {
     const Vec3& p = positions_[i];
-    auto& row = rows[i];
     double best = std::numeric_limits<double>::infinity();
-    std::uint32_t best_j = std::numeric_limits<std::uint32_t>::max();
+    std::uint32_t best_j = kNone;
     grid.for_each_near(p, r_fallback, [&](std::uint32_t j) {
       if (j == i) return;
       const double d = length(positions_[j] - p);
-      if (d >= r_fallback || !linked(i, j)) return;
-      if (d < r_edge) row.push_back(j);
+      if (d >= r_fallback || !linked(mesh, i, j)) return;
+      if (d < r_edge) add(j);
       if (d < best || (d == best && j < best_j)) {
         best = d;
         best_j = j;
       }
     });
-    if (row.empty()) fallback[i] = best_j;
+    return best_j;
+  };
+  // Each row is found twice, once to count it and once to fill it in place, so the rows are
+  // never held apart from the compressed arrays (a vector per node took 1.6 MB of heap on a
+  // 22 000-node graph, more than the graph).
+  neighbour_start_.assign(n + 1, 0);
+  std::vector<std::uint32_t> fallback(n, kNone);
+  tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) {
+    std::size_t count = 0;
+    const std::uint32_t nearest = edges_of(i, [&](std::uint32_t) { ++count; });
+    neighbour_start_[i + 1] = count;
+    if (count == 0) fallback[i] = nearest;
   });
   // A node left alone joins its nearest linked node, in both rows so edges stay symmetric.
   for (std::size_t i = 0; i < n; ++i)
-    if (fallback[i] != std::numeric_limits<std::uint32_t>::max()) {
-      rows[i].push_back(fallback[i]);
-      rows[fallback[i]].push_back(static_cast<std::uint32_t>(i));
+    if (fallback[i] != kNone) {
+      ++neighbour_start_[i + 1];
+      ++neighbour_start_[fallback[i] + 1];
     }
-  neighbour_start_.assign(n + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    auto& row = rows[i];
-    std::sort(row.begin(), row.end());
-    row.erase(std::unique(row.begin(), row.end()), row.end());
-    neighbour_start_[i + 1] = neighbour_start_[i] + row.size();
-  }
+  for (std::size_t i = 0; i < n; ++i) neighbour_start_[i + 1] += neighbour_start_[i];
   neighbour_index_.resize(neighbour_start_[n]);
+  std::vector<std::uint32_t> filled(n, 0);  // entries written in each row so far
+  tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) {
+    std::uint32_t* row = neighbour_index_.data() + neighbour_start_[i];
+    std::uint32_t count = 0;
+    edges_of(i, [&](std::uint32_t j) { row[count++] = j; });
+    filled[i] = count;
+  });
   for (std::size_t i = 0; i < n; ++i)
-    std::copy(rows[i].begin(), rows[i].end(),
-              neighbour_index_.begin() + static_cast<std::ptrdiff_t>(neighbour_start_[i]));
+    if (fallback[i] != kNone) {
+      const std::uint32_t f = fallback[i];
+      neighbour_index_[neighbour_start_[i] + filled[i]++] = f;
+      neighbour_index_[neighbour_start_[f] + filled[f]++] = static_cast<std::uint32_t>(i);
+    }
+  // Rows ascending; a pair of lone nodes that chose each other lists each other twice.
+  tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) {
+    const auto first = neighbour_index_.begin() + static_cast<std::ptrdiff_t>(neighbour_start_[i]);
+    const auto last = neighbour_index_.begin() + static_cast<std::ptrdiff_t>(neighbour_start_[i + 1]);
+    std::sort(first, last);
+    filled[i] = static_cast<std::uint32_t>(std::unique(first, last) - first);
+  });
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t from = neighbour_start_[i];
+    neighbour_start_[i] = kept;
+    std::copy_n(neighbour_index_.begin() + static_cast<std::ptrdiff_t>(from), filled[i],
+                neighbour_index_.begin() + static_cast<std::ptrdiff_t>(kept));
+    kept += filled[i];
+  }
+  if (kept != neighbour_start_[n]) {
+    neighbour_index_.resize(kept);
+    neighbour_index_.shrink_to_fit();
+  }
+  neighbour_start_[n] = kept;
 }
 
-bool SurfaceGraph::linked(std::size_t i, std::size_t j) const {
-  return surface_samples_linked(positions_[i], normals_[i], positions_[j], normals_[j], settings_);
+bool SurfaceGraph::linked(const SurfaceMesh& mesh, std::size_t i, std::size_t j) const {
+  check_mesh(mesh);
+  return surface_samples_linked(positions_[i], mesh.triangle_normal(triangles_[i]), positions_[j],
+                                mesh.triangle_normal(triangles_[j]), settings_);
+}
+
+void SurfaceGraph::check_mesh(const SurfaceMesh& mesh) const {
+  if (mesh.vertex_count() != mesh_vertices_ || mesh.triangle_count() != mesh_triangles_)
+    throw InvalidInput("surface graph: not the mesh the graph was built on");
+}
+
+std::vector<Vec3> SurfaceGraph::normals(const SurfaceMesh& mesh) const {
+  check_mesh(mesh);
+  std::vector<Vec3> out(triangles_.size());
+  for (std::size_t i = 0; i < triangles_.size(); ++i) out[i] = mesh.triangle_normal(triangles_[i]);
+  return out;
 }
 
 double SurfaceGraph::mean_degree() const {
@@ -183,18 +231,23 @@ double SurfaceGraph::mean_degree() const {
 
 std::vector<float> SurfaceGraph::vertices_to_nodes(const SurfaceMesh& mesh,
                                                    std::span<const float> field) const {
-  if (mesh.vertex_count() != mesh_vertices_ || mesh.triangle_count() != mesh_triangles_)
-    throw InvalidInput("surface graph: not the mesh the graph was built on");
+  std::vector<float> out;
+  vertices_to_nodes(mesh, field, out);
+  return out;
+}
+
+void SurfaceGraph::vertices_to_nodes(const SurfaceMesh& mesh, std::span<const float> field,
+                                     std::vector<float>& out) const {
+  check_mesh(mesh);
   if (field.size() != mesh.vertex_count())
     throw InvalidInput("surface graph: field has " + std::to_string(field.size()) +
                        " values for " + std::to_string(mesh.vertex_count()) + " vertices");
-  std::vector<float> out(positions_.size());
+  out.resize(positions_.size());
   for (std::size_t i = 0; i < positions_.size(); ++i) {
     const Triangle& tri = mesh.triangle(triangles_[i]);
-    const auto& b = barycentric_[i];
+    const auto b = barycentric(i);
     out[i] = static_cast<float>(b[0] * field[tri[0]] + b[1] * field[tri[1]] + b[2] * field[tri[2]]);
   }
-  return out;
 }
 
 }  // namespace corrode

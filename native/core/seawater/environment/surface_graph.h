@@ -18,7 +18,8 @@
 //   |dot(d, n_i)|, |dot(d, n_j)| < max_offset_cos * |d|, d = p_j - p_i
 //                                           (the offset runs along the surface, not across a gap
 //                                            to a parallel surface stacked above).
-// Normals are the sample triangles' face normals. Edges join linked nodes closer than
+// Normals are the sample triangles' face normals, read from the mesh (the graph keeps only each
+// node's triangle: a node takes 52 bytes and its edges, not 84). Edges join linked nodes closer than
 // edge_radius * h (mean degree about 6 at the default 1.9); a node left without one is joined to
 // its nearest linked node within 2.5 h. Features thinner than h (wires, thin tubes) are
 // resolved only as well as h allows.
@@ -64,12 +65,20 @@ class SurfaceGraph {
   // h in metres.
   double spacing() const { return spacing_; }
 
-  // Per node: position (metres), unit normal (face normal of its triangle), the mesh triangle it
-  // lies on, and its barycentric coordinates there (weights of the triangle's vertices 0, 1, 2).
+  // Per node: position (metres), the mesh triangle it lies on, and its barycentric coordinates
+  // there (weights of the triangle's vertices 0, 1, 2; the first is 1 minus the other two).
   const std::vector<Vec3>& positions() const { return positions_; }
-  const std::vector<Vec3>& normals() const { return normals_; }
   const std::vector<std::uint32_t>& triangles() const { return triangles_; }
-  const std::vector<std::array<double, 3>>& barycentric() const { return barycentric_; }
+  std::array<double, 3> barycentric(std::size_t i) const {
+    const auto& b = barycentric_[i];
+    return {1 - b[0] - b[1], b[0], b[1]};
+  }
+  // Per node, the unit normal of its triangle in `mesh` (the mesh the graph was built on, else
+  // InvalidInput).
+  std::vector<Vec3> normals(const SurfaceMesh& mesh) const;
+  // Throws InvalidInput unless `mesh` has the vertex and triangle counts of the one the graph was
+  // built on (its triangle indices then name triangles of `mesh`).
+  void check_mesh(const SurfaceMesh& mesh) const;
 
   // Neighbours of node i, ascending, no duplicates, symmetric.
   std::span<const std::uint32_t> neighbours(std::size_t i) const {
@@ -81,26 +90,27 @@ class SurfaceGraph {
   const std::vector<std::uint32_t>& neighbour_index() const { return neighbour_index_; }
   double mean_degree() const;
 
-  // True when nodes i and j pass the linked test above.
-  bool linked(std::size_t i, std::size_t j) const;
+  // True when nodes i and j pass the linked test above; `mesh` is the one the graph was built on.
+  bool linked(const SurfaceMesh& mesh, std::size_t i, std::size_t j) const;
 
   // A per-vertex field of `mesh` (the mesh the graph was built on) at every node, interpolated
   // barycentrically in the node's triangle. Throws InvalidInput on a size mismatch.
   std::vector<float> vertices_to_nodes(const SurfaceMesh& mesh, std::span<const float> field) const;
+  // The same into `out` (resized to node_count(), its storage reused).
+  void vertices_to_nodes(const SurfaceMesh& mesh, std::span<const float> field, std::vector<float>& out) const;
 
   const SurfaceGraphSettings& settings() const { return settings_; }
 
  private:
   void sample(const SurfaceMesh& mesh);
-  void connect(const Vec3& lo, const Vec3& hi);
+  void connect(const SurfaceMesh& mesh);
 
   SurfaceGraphSettings settings_;
   double spacing_ = 0.0;
   std::size_t mesh_vertices_ = 0, mesh_triangles_ = 0;
   std::vector<Vec3> positions_;
-  std::vector<Vec3> normals_;
   std::vector<std::uint32_t> triangles_;
-  std::vector<std::array<double, 3>> barycentric_;
+  std::vector<std::array<double, 2>> barycentric_;  // weights of the triangle's vertices 1 and 2
   std::vector<std::size_t> neighbour_start_;
   std::vector<std::uint32_t> neighbour_index_;
 };

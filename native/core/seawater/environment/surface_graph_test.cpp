@@ -17,7 +17,7 @@ namespace corrode {
 namespace {
 
 // Distance from each node to its nearest linked node (infinity when it has none).
-std::vector<double> nearest_linked_distances(const SurfaceGraph& g) {
+std::vector<double> nearest_linked_distances(const SurfaceMesh& mesh, const SurfaceGraph& g) {
   const auto& p = g.positions();
   Vec3 lo = p[0], hi = p[0];
   for (const auto& q : p) {
@@ -29,14 +29,14 @@ std::vector<double> nearest_linked_distances(const SurfaceGraph& g) {
   std::vector<double> out(p.size(), INFINITY);
   for (std::size_t i = 0; i < p.size(); ++i)
     grid.for_each_near(p[i], 3 * g.spacing(), [&](std::uint32_t j) {
-      if (j != i && g.linked(i, j)) out[i] = std::min(out[i], length(p[j] - p[i]));
+      if (j != i && g.linked(mesh, i, j)) out[i] = std::min(out[i], length(p[j] - p[i]));
     });
   return out;
 }
 
 // Fraction of nodes whose nearest linked neighbour lies in [0.7 h, 1.5 h].
-double evenly_spaced_fraction(const SurfaceGraph& g) {
-  const auto d = nearest_linked_distances(g);
+double evenly_spaced_fraction(const SurfaceMesh& mesh, const SurfaceGraph& g) {
+  const auto d = nearest_linked_distances(mesh, g);
   const double h = g.spacing();
   const auto even = std::count_if(d.begin(), d.end(), [h](double x) { return x >= 0.7 * h && x <= 1.5 * h; });
   return static_cast<double>(even) / static_cast<double>(d.size());
@@ -59,14 +59,15 @@ TEST(SurfaceGraph, EvenSpacingOnAPlane) {
   const SurfaceGraph g(mesh, with_spacing(0.02));
   const double density = static_cast<double>(g.node_count()) * 0.02 * 0.02 / mesh_area(mesh);
   std::printf("plane: %zu nodes, %.3f per h^2, mean degree %.2f, even %.4f\n", g.node_count(),
-              density, g.mean_degree(), evenly_spaced_fraction(g));
+              density, g.mean_degree(), evenly_spaced_fraction(mesh, g));
   EXPECT_GT(density, 0.6);
   EXPECT_LT(density, 0.8);
-  EXPECT_GT(evenly_spaced_fraction(g), 0.95);
-  for (const auto d : nearest_linked_distances(g)) EXPECT_GE(d, 0.02 * (1 - 1e-12));
+  EXPECT_GT(evenly_spaced_fraction(mesh, g), 0.95);
+  for (const auto d : nearest_linked_distances(mesh, g)) EXPECT_GE(d, 0.02 * (1 - 1e-12));
+  const auto normals = g.normals(mesh);
   for (std::size_t i = 0; i < g.node_count(); ++i) {
     EXPECT_NEAR(g.positions()[i].z, 0.0, 1e-12);
-    EXPECT_NEAR(g.normals()[i].z, 1.0, 1e-12);
+    EXPECT_NEAR(normals[i].z, 1.0, 1e-12);
     EXPECT_FALSE(g.neighbours(i).empty());
   }
 }
@@ -75,8 +76,8 @@ TEST(SurfaceGraph, EvenSpacingOnATorus) {
   const auto mesh = shapes::torus(1.0, 0.3, 192, 64);
   const SurfaceGraph g(mesh, with_spacing(0.03));
   std::printf("torus: %zu nodes, mean degree %.2f, even %.4f\n", g.node_count(), g.mean_degree(),
-              evenly_spaced_fraction(g));
-  EXPECT_GT(evenly_spaced_fraction(g), 0.95);
+              evenly_spaced_fraction(mesh, g));
+  EXPECT_GT(evenly_spaced_fraction(mesh, g), 0.95);
   const double density = static_cast<double>(g.node_count()) * 0.03 * 0.03 / mesh_area(mesh);
   EXPECT_GT(density, 0.6);
   EXPECT_LT(density, 0.8);
@@ -98,27 +99,29 @@ TEST(SurfaceGraph, IndependentOfTheTessellation) {
 TEST(SurfaceGraph, NodesKnowTheirTriangle) {
   const auto mesh = shapes::torus(1.0, 0.3, 48, 16);
   const SurfaceGraph g(mesh, with_spacing(0.05));
+  const auto normals = g.normals(mesh);
   for (std::size_t i = 0; i < g.node_count(); ++i) {
     const auto& tri = mesh.triangle(g.triangles()[i]);
-    const auto& b = g.barycentric()[i];
+    const auto b = g.barycentric(i);
     EXPECT_GE(std::min({b[0], b[1], b[2]}), -1e-12);
     EXPECT_NEAR(b[0] + b[1] + b[2], 1.0, 1e-12);
     const Vec3 p = mesh.position(tri[0]) * b[0] + mesh.position(tri[1]) * b[1] + mesh.position(tri[2]) * b[2];
     EXPECT_LT(length(p - g.positions()[i]), 1e-12);
-    EXPECT_NEAR(dot(g.normals()[i], mesh.triangle_normal(g.triangles()[i])), 1.0, 1e-12);
+    EXPECT_NEAR(dot(normals[i], mesh.triangle_normal(g.triangles()[i])), 1.0, 1e-12);
   }
 }
 
 TEST(SurfaceGraph, EdgesAreSymmetricAndShort) {
   const auto mesh = shapes::box(1.0, 0.6, 0.4, 6);
   const SurfaceGraph g(mesh, with_spacing(0.04));
+  const auto normals = g.normals(mesh);
   std::size_t across_faces = 0;
   for (std::size_t i = 0; i < g.node_count(); ++i)
     for (const auto j : g.neighbours(i)) {
       const auto back = g.neighbours(j);
       EXPECT_TRUE(std::binary_search(back.begin(), back.end(), static_cast<std::uint32_t>(i)));
       EXPECT_LT(length(g.positions()[j] - g.positions()[i]), 2.5 * g.spacing() + 1e-12);
-      if (dot(g.normals()[i], g.normals()[j]) < 0.5) ++across_faces;
+      if (dot(normals[i], normals[j]) < 0.5) ++across_faces;
     }
   EXPECT_GT(across_faces, 0u);  // the box's right-angled edges are crossed
 }
@@ -136,11 +139,12 @@ TEST(SurfaceGraph, NoEdgeThroughAThinPlate) {
   for (const auto& t : top.triangles()) triangles.push_back({t[0] + base, t[2] + base, t[1] + base});
   const SurfaceMesh plate(std::move(positions), std::move(triangles));
   const SurfaceGraph g(plate, with_spacing(h));
+  const auto normals = g.normals(plate);
   std::size_t upper = 0;
   for (std::size_t i = 0; i < g.node_count(); ++i) {
     const bool up = g.positions()[i].z > 0.1 * h;
     upper += up;
-    EXPECT_NEAR(g.normals()[i].z, up ? 1.0 : -1.0, 1e-12);
+    EXPECT_NEAR(normals[i].z, up ? 1.0 : -1.0, 1e-12);
     for (const auto j : g.neighbours(i)) EXPECT_EQ(g.positions()[j].z > 0.1 * h, up);
   }
   // Both faces are sampled fully and alike.
@@ -215,7 +219,7 @@ TEST(SurfaceGraph, MillionTrianglesSampleLikeACoarseMesh) {
   std::printf("1M-triangle torus: %zu nodes, h = %.4f m, mean degree %.2f; 6k: %zu nodes\n", g.node_count(),
               g.spacing(), g.mean_degree(), reference.node_count());
   EXPECT_DOUBLE_EQ(g.spacing(), fine.bounding_diagonal() / 200.0);
-  EXPECT_GT(evenly_spaced_fraction(g), 0.95);
+  EXPECT_GT(evenly_spaced_fraction(fine, g), 0.95);
   const double density = static_cast<double>(g.node_count()) * g.spacing() * g.spacing() / mesh_area(fine);
   EXPECT_GT(density, 0.6);
   EXPECT_LT(density, 0.8);

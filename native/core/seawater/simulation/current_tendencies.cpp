@@ -29,16 +29,15 @@ CurrentTendencies::CurrentTendencies(const SurfaceMesh& mesh, const SurfaceGraph
   }
 }
 
-const CurrentTendencies::TypeArrays& CurrentTendencies::at(std::size_t current) {
+void CurrentTendencies::write(std::size_t current, TypeArrays& out) const {
   if (current >= count_)
     throw InvalidInput("current tendencies: current " + std::to_string(current) + " of " + std::to_string(count_));
-  if (!per_node_.empty()) return per_node_[current];
-  if (current != nodes_current_) {
-    for (std::size_t t = 0; t < kRustTypeCount; ++t)
-      nodes_[t] = graph_.vertices_to_nodes(mesh_, per_vertex_[current][t]);
-    nodes_current_ = current;
+  for (std::size_t t = 0; t < kRustTypeCount; ++t) {
+    if (per_node_.empty())
+      graph_.vertices_to_nodes(mesh_, per_vertex_[current][t], out[t]);
+    else
+      out[t].assign(per_node_[current][t].begin(), per_node_[current][t].end());
   }
-  return nodes_;
 }
 
 }  // namespace corrode

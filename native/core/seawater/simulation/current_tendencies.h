@@ -3,12 +3,11 @@
 // Held in the smaller of two forms, which give the same bits: per node for every current, or,
 // when the mesh has well under the graph's node count of vertices (a coarse mesh: the graph
 // follows the object's size, not its tessellation), per vertex for every current, interpolated to
-// the nodes again when another current is asked for.
+// the nodes each time they are asked for, straight into the caller's rows.
 #pragma once
 
 #include <array>
 #include <cstddef>
-#include <limits>
 #include <vector>
 
 #include "core/fields/environment_fields.h"
@@ -31,9 +30,9 @@ class CurrentTendencies {
   std::size_t current_count() const { return count_; }
   bool per_vertex() const { return !per_vertex_.empty(); }
 
-  // Every tendency at the nodes under `current` (< current_count(), else InvalidInput). The
-  // reference holds until the next call.
-  const TypeArrays& at(std::size_t current);
+  // Every tendency at the nodes under `current` (< current_count(), else InvalidInput), written
+  // into `out` (each row resized to the node count, its storage reused).
+  void write(std::size_t current, TypeArrays& out) const;
 
  private:
   const SurfaceMesh& mesh_;
@@ -41,8 +40,6 @@ class CurrentTendencies {
   std::size_t count_ = 0;
   std::vector<TypeArrays> per_node_;    // [current], in the per-node form
   std::vector<std::array<VertexRow, kRustTypeCount>> per_vertex_;  // [current], in the per-vertex form
-  TypeArrays nodes_;                    // per-vertex form: the nodes' values under `nodes_current_`
-  std::size_t nodes_current_ = std::numeric_limits<std::size_t>::max();
 };
 
 }  // namespace corrode

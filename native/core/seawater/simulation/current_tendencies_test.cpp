@@ -29,17 +29,22 @@ TEST(CurrentTendencies, BothFormsGiveTheSameBits) {
   EXPECT_TRUE(per_vertex.per_vertex());
   ASSERT_EQ(per_node.current_count(), 3u);
   ASSERT_EQ(per_vertex.current_count(), 3u);
+  // The rows are reused from one call to the next, as the seawater run does.
+  CurrentTendencies::TypeArrays want, got;
   for (std::size_t current : {0, 2, 2, 1, 0}) {
-    const auto& want = per_node.at(current);
-    const auto& got = per_vertex.at(current);
+    per_node.write(current, want);
+    per_vertex.write(current, got);
     for (std::size_t t = 0; t < kRustTypeCount; ++t) {
       ASSERT_EQ(got[t].size(), graph.node_count());
       EXPECT_EQ(got[t], want[t]) << "current " << current << " type " << t + 1;
     }
   }
-  // The currents differ, so a stale per-vertex cache would show.
-  EXPECT_NE(per_node.at(0)[0], per_node.at(1)[0]);
-  EXPECT_THROW(per_vertex.at(3), InvalidInput);
+  // The currents differ, so rows left from another current would show.
+  CurrentTendencies::TypeArrays first, second;
+  per_node.write(0, first);
+  per_node.write(1, second);
+  EXPECT_NE(first[0], second[0]);
+  EXPECT_THROW(per_vertex.write(3, got), InvalidInput);
 }
 
 TEST(CurrentTendencies, PicksPerVertexOnlyForACoarseMesh) {

@@ -198,11 +198,13 @@ SeawaterResult simulate_seawater(const SurfaceMesh& mesh, const std::vector<Surf
                                                         settings.feedback_radius > 0 ? settings.feedback_radius : 3 * h));
 
     // The axiom: seeds among the nodes where the first layer is likely (sect. 5).
+    // The tendencies in force, rewritten at the start of every step.
+    TypeArrays tendency;
     const std::size_t first = schedule.current_at(1);
     SeedThreshold threshold;
     threshold.value = settings.seed_quantile;
-    const auto& at_first = base.at(first);
-    const auto first_layer = first_layer_tendency(at_first[0], at_first[1]);
+    base.write(first, tendency);
+    const auto first_layer = first_layer_tendency(tendency[0], tendency[1]);
     const auto seeds =
         settings.seeds_by_position
             ? seeds_by_position(graph.positions(), first_layer, static_cast<std::size_t>(settings.seed_count),
@@ -218,7 +220,6 @@ SeawaterResult simulate_seawater(const SurfaceMesh& mesh, const std::vector<Surf
     for (auto& r : rusted) r.resize(n);
     for (auto& r : layer_type) r.resize(n);
     std::vector<int> first_rusted(n, -1);
-    TypeArrays tendency;
     std::array<std::size_t, kRustTypeCount> rusted_count{};
 
     seawater::Environment environment;
@@ -251,8 +252,8 @@ SeawaterResult simulate_seawater(const SurfaceMesh& mesh, const std::vector<Surf
     for (int iteration = 1; iteration <= settings.iterations; ++iteration) {
       // The environment at the start of the step: the current in force, minus the feedback.
       const std::size_t current = schedule.current_at(static_cast<std::size_t>(iteration));
-      for (std::size_t t = 0; t < kRustTypeCount; ++t)
-        tendency[t] = feedback.current_tendency(static_cast<RustType>(t + 1), base.at(current)[t]);
+      base.write(current, tendency);
+      for (std::size_t t = 0; t < kRustTypeCount; ++t) feedback.lower(static_cast<RustType>(t + 1), tendency[t]);
       environment.stats = seawater::distribution_stats(tendency);
 
       lsystem::Derivation derived = lsystem::step(std::move(string), parameters, ask, taken);
@@ -294,11 +295,12 @@ SeawaterResult simulate_seawater(const SurfaceMesh& mesh, const std::vector<Surf
       if (const auto* r = std::get_if<lsystem::Rust>(&module))
         if (lsystem::rust_type(r->t, parameters.P) == 3 && r->l > 0)
           height[r->p] = std::max(height[r->p], static_cast<float>(r->l * blister_scale));
-    // The string and the tendencies in force are done with: their memory goes before the layers'.
+    // The string is done with: its memory goes before the layers'. The layers' densities read
+    // the base tendencies under the last current.
     release_storage(string);
-    for (auto& t : tendency) release_storage(t);
+    base.write(last, tendency);
     for (std::size_t t = 0; t < kRustTypeCount; ++t) {
-      const auto& base_t = base.at(last)[t];
+      const auto& base_t = tendency[t];
       const auto [low, high] = std::minmax_element(base_t.begin(), base_t.end());
       const auto layer = static_cast<std::size_t>(lsystem::rust_layer(static_cast<int>(t + 1)));
       node_layer[t].assign(n, 0.f);
