@@ -235,15 +235,21 @@ struct GroupRays {
   }
 };
 
-// A vertex's own samples of one current, after the first pass.
-// Mask: 32 bits where every current of the sweep has at most 32 samples, else 64. With one sum
-// and 32-bit masks an entry is 16 bytes, half what the second pass read of the ring before:
-// 1.3 % of three currents on the 1M torus.
+// A vertex's own samples of one current after the first pass: which it traced and which of those
+// saw the current (bit s: sample s), and apart from them the sum of its own samples' terms (those
+// facing away, still water, and those traced and lit). The second pass reads the masks of a
+// vertex's whole ring but only the vertex's own sum, so the masks are kept apart, and as narrow as
+// the sweep's sample counts allow: 16 bits up to 16 samples, 32 up to 32, else 64. Three currents of
+// 16 samples then keep 12 bytes a vertex for the ring reads, against 48 with the sums among them.
 template <class Mask>
-struct OwnSamples {
-  Mask traced, open;  // bit s: sample s traced, and seeing the current
-  double sum;         // the terms of those facing away (still water) and of those traced and lit
+struct OwnMasks {
+  Mask traced, open;
 };
+
+template <class Mask>
+constexpr Mask sample_bit(int s) {
+  return static_cast<Mask>(Mask{1} << s);
+}
 
 // Shared rays (ray_sharing.h) for several currents in one sweep of the vertices: a vertex's
 // position, normal, ring and plan entry are read once for all of them, from their copy in the
@@ -279,7 +285,8 @@ std::vector<VertexRow> share_rays(const SurfaceMesh& mesh, const RayScene& scene
   // One block, the currents of a vertex side by side, untouched until the first pass writes
   // each vertex's entries on the thread that traces it (on huge pages: fresh 4 KiB pages cost
   // more than the work on a virtual machine).
-  LargeVector<OwnSamples<Mask>> own_samples(n * currents);  // by position in the order
+  LargeVector<OwnMasks<Mask>> own_masks(n * currents);  // by position in the order
+  LargeVector<double> own_sums(n * currents);
   parallel_ranges_reporting(
       groups, progress.head(0.5),
       [&](std::size_t begin, std::size_t end) {
@@ -294,11 +301,11 @@ std::vector<VertexRow> share_rays(const SurfaceMesh& mesh, const RayScene& scene
         Vec3 normals[kGroup], origins[kGroup];
         const auto record = [&](std::size_t c, const GroupRays& g) {
           return [&, c](int k, bool lit) {
-            OwnSamples<Mask>& o = own_samples[g.slot[k] * currents + c];
-            o.traced |= Mask{1} << g.sample[k];
+            const std::size_t at = g.slot[k] * currents + c;
+            own_masks[at].traced |= sample_bit<Mask>(g.sample[k]);
             if (!lit) return;
-            o.open |= Mask{1} << g.sample[k];
-            o.sum += g.weighted[k];
+            own_masks[at].open |= sample_bit<Mask>(g.sample[k]);
+            own_sums[at] += g.weighted[k];
           };
         };
         const auto trace = [&](std::size_t c) { rays[c].trace(scene, tnear, record(c, rays[c])); };
@@ -315,7 +322,8 @@ std::vector<VertexRow> share_rays(const SurfaceMesh& mesh, const RayScene& scene
             int m = 0;
             for (std::size_t j = 0; j < size; ++j) {
               const std::size_t i = first + j;
-              own_samples[i * currents + c] = {0, 0, 0.0};
+              own_masks[i * currents + c] = {0, 0};
+              own_sums[i * currents + c] = 0.0;
               if (faces_away(disk, normals[j])) continue;
               const ConeSampler::Vertex sampler = disk.cone.at(order[i]);
               const int k = frame.factor(i), own_class = frame.own_class(i);
@@ -330,7 +338,7 @@ std::vector<VertexRow> share_rays(const SurfaceMesh& mesh, const RayScene& scene
               const double cos = dot(directions[q], normals[j]);
               const double weighted = weights[q] * disk.intensity * cos;
               if (cos <= 0) {
-                own_samples[i * currents + c].sum += weighted;
+                own_sums[i * currents + c] += weighted;
                 continue;
               }
               rays[c].push(origins[j], directions[q], i, draws[q].sample, weighted);
@@ -381,7 +389,7 @@ std::vector<VertexRow> share_rays(const SurfaceMesh& mesh, const RayScene& scene
           if (i % kFillGroup == 0) group_first = i;
           const std::size_t v = order[i];
           const Vec3 normal = frame.normal(i);
-          const auto ring = frame.ring(i);  // positions in the order, as own_samples is kept
+          const auto ring = frame.ring(i);  // positions in the order, as the own samples are kept
           const int k = frame.factor(i);
           for (std::size_t c = 0; c < currents; ++c) {
             const Disk& disk = disks[c];
@@ -390,12 +398,11 @@ std::vector<VertexRow> share_rays(const SurfaceMesh& mesh, const RayScene& scene
             f = filled[c * kFillGroup + (i - group_first)] = 0;
             if (length_squared(normal) > 0 && disk.behind(normal)) f = disk.behind_field(normal);
             if (faces_away(disk, normal)) continue;
-            const OwnSamples<Mask>& mine_so_far = own_samples[i * currents + c];
             const std::uint64_t borrowed = b.all & ~b.class_bits[k][frame.own_class(i)];
             // Which samples some of the ring saw lit, and which some saw shadowed.
             std::uint64_t lit_any = 0, dark_any = 0;
             for (std::uint32_t u : ring) {
-              const OwnSamples<Mask>& theirs = own_samples[u * currents + c];
+              const OwnMasks<Mask>& theirs = own_masks[u * currents + c];
               lit_any |= theirs.open;
               dark_any |= theirs.traced & ~theirs.open;
             }
@@ -409,12 +416,12 @@ std::vector<VertexRow> share_rays(const SurfaceMesh& mesh, const RayScene& scene
             const std::uint64_t own_rays = facing & borrowed & ~(lit_any | dark_any);
             const std::uint64_t split = facing & borrowed & lit_any & dark_any;
             const std::uint64_t whole = borrowed & ~own_rays & ~split & (~facing | lit_any);
-            double sum = mine_so_far.sum + dot(b.weighted_sum(whole), normal);
+            double sum = own_sums[i * currents + c] + dot(b.weighted_sum(whole), normal);
             for (std::uint64_t bits = split; bits != 0; bits &= bits - 1) {
               const int s = std::countr_zero(bits);
               int seen = 0, shone = 0;
               for (std::uint32_t u : ring) {
-                const OwnSamples<Mask>& theirs = own_samples[u * currents + c];
+                const OwnMasks<Mask>& theirs = own_masks[u * currents + c];
                 seen += static_cast<int>((theirs.traced >> s) & 1);
                 shone += static_cast<int>((theirs.open >> s) & 1);
               }
@@ -518,10 +525,13 @@ std::vector<VertexRow> compute_currents(const SurfaceMesh& mesh, const RayScene&
       const double end = at + share * static_cast<double>(sweep);
       const Progress::Span part = progress.part(at, std::min(1.0, end));
       const std::span<const Disk> batch(shared_disks.data() + first, sweep);
-      const bool narrow = std::all_of(batch.begin(), batch.end(), [](const Disk& d) { return d.count <= 32; });
+      const auto all_within = [&](int most) {
+        return std::all_of(batch.begin(), batch.end(), [&](const Disk& d) { return d.count <= most; });
+      };
       std::vector<VertexRow> rows =
-          narrow ? sweep_of<std::uint32_t>(mesh, scene, batch, order, frame, part)
-                 : sweep_of<std::uint64_t>(mesh, scene, batch, order, frame, part);
+          all_within(16)   ? sweep_of<std::uint16_t>(mesh, scene, batch, order, frame, part)
+          : all_within(32) ? sweep_of<std::uint32_t>(mesh, scene, batch, order, frame, part)
+                           : sweep_of<std::uint64_t>(mesh, scene, batch, order, frame, part);
       for (std::size_t j = 0; j < sweep; ++j) results[shared[first + j]] = std::move(rows[j]);
       at = end;
     }

@@ -150,9 +150,9 @@ TEST(RaySharing, SharedCurrentKeepsTheShadowAndItsMean) {
   const RaySharing plan = plan_for(ground, 0.1 * ground.bounding_diagonal());
   ASSERT_TRUE(plan.active());
   const Current c{{0.3, 0.0, -1.0}, 1.0, 10.0};
-  // 16 samples, and 48: the first pass keeps which samples each vertex traced in 32 bits up to
-  // 32 samples, in 64 above.
-  for (int samples : {16, 48}) {
+  // 16, 32 and 48 samples: the first pass keeps which samples each vertex traced in 16 bits up to
+  // 16 samples, in 32 up to 32, in 64 above.
+  for (int samples : {16, 32, 48}) {
     SCOPED_TRACE(samples);
     const VertexRow shared = current(ground, scene, c, &plan, 1, samples);
     const VertexRow all = current(ground, scene, c, nullptr, 1, samples);
