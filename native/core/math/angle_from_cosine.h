@@ -22,4 +22,9 @@ inline double angle_from_cosine(double x) {
   return x < 0 ? std::numbers::pi - angle : angle;
 }
 
+// angle_from_cosine of count values, four at a time where the CPU has AVX2: the same operations
+// in the same order (no FMA: the target adds none), so the same bits. In a mesh's angle-weighted
+// normals the polynomial's chain of multiplies and adds was a third of the pass.
+void angles_from_cosines(const double* cosines, int count, double* angles);
+
 }  // namespace corrode

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstring>
+#include <span>
 #include <utility>
 
 #include "core/math/angle_from_cosine.h"
@@ -20,6 +21,8 @@ namespace {
 // Elements per parallel task. Every pass computes each element from the arrays alone, so the
 // split never changes a result; the bounds combine their blocks in order (see bounds_of).
 constexpr std::size_t kGrain = 4096;
+// A vertex's corners whose angles are computed together (most vertices have 4 to 8).
+constexpr std::size_t kCornersAtOnce = 16;
 
 Vec3 min3(const Vec3& a, const Vec3& b) {
   return {std::min(a.x, b.x), std::min(a.y, b.y), std::min(a.z, b.z)};
@@ -98,13 +101,12 @@ void SurfaceMesh::build() {
   using S = MeshStorage;
   storage_ = std::make_shared<MeshStorage>(
       S::bytes_for<std::uint8_t>(m) + S::bytes_for<double>(m) + S::bytes_for<Vec3>(m) +
-      S::bytes_for<double>(m) + S::bytes_for<std::size_t>(n + 1) + S::bytes_for<std::uint32_t>(3 * m) +
+      S::bytes_for<std::size_t>(n + 1) + S::bytes_for<std::uint32_t>(3 * m) +
       S::bytes_for<Vec3>(n) + S::bytes_for<std::uint8_t>(n) + S::bytes_for<std::size_t>(n + 1) +
       S::bytes_for<std::uint32_t>(6 * m));
   degenerate_ = storage_->take<std::uint8_t>(m);
   areas_ = storage_->take<double>(m);
   face_normals_ = storage_->take<Vec3>(m);
-  edge_sums_ = storage_->take<double>(m);
   vertex_triangle_start_ = storage_->take<std::size_t>(n + 1);
   vertex_triangle_index_ = storage_->take<std::uint32_t>(3 * m);  // trimmed to its rows' total
   vertex_normals_ = storage_->take<Vec3>(n);
@@ -112,6 +114,10 @@ void SurfaceMesh::build() {
   neighbour_start_ = storage_->take<std::size_t>(n + 1);
   // At most two neighbours per incident triangle, 3 corners per triangle.
   room_ = storage_->take<std::uint32_t>(6 * m);
+  // The triangles' edge sums are made and summed before any row is gathered, so they take the
+  // room's first bytes (8 of its 24 per triangle): 8 MB fewer fresh pages on the 1M torus.
+  static_assert(sizeof(double) <= 6 * sizeof(std::uint32_t));
+  edge_sums_ = {reinterpret_cast<double*>(room_.data()), m};
   build_triangle_geometry();
   build_vertex_triangles();
   build_vertex_normals_and_neighbours();
@@ -189,21 +195,27 @@ void SurfaceMesh::build_vertex_normals_and_neighbours() {
   // row's offset, then packed at the head of room_ once the rows' lengths are known.
   parallel_blocks(n, kGrain, [&](std::size_t begin, std::size_t end) {
     for (std::size_t v = begin; v < end; ++v) {
-      // Angle-weighted normal, summed in the row's (ascending triangle) order.
+      // Angle-weighted normal, summed in the row's (ascending triangle) order; the corners'
+      // angles a few at a time (angles_from_cosines), the sum still one corner after the other.
       Vec3 sum{};
       std::uint32_t* row = room_.data() + 2 * vertex_triangle_start_[v];
       std::size_t size = 0;
-      for (std::uint32_t t : vertex_triangles(v)) {
-        const Triangle& tri = triangles_[t];
-        const int corner = tri[0] == v ? 0 : (tri[1] == v ? 1 : 2);
-        const Vec3& p = positions_[v];
-        const Vec3 a = positions_[tri[(corner + 1) % 3]] - p;
-        const Vec3 b = positions_[tri[(corner + 2) % 3]] - p;
-        const double angle = angle_from_cosine(
-            dot(a, b) / (std::sqrt(length_squared(a)) * std::sqrt(length_squared(b))));
-        sum += face_normals_[t] * angle;
-        for (std::uint32_t w : tri)
-          if (w != v) row[size++] = w;
+      const std::span<const std::uint32_t> fan = vertex_triangles(v);
+      const Vec3& p = positions_[v];
+      for (std::size_t first = 0; first < fan.size(); first += kCornersAtOnce) {
+        const int count = static_cast<int>(std::min(kCornersAtOnce, fan.size() - first));
+        double cosines[kCornersAtOnce], angles[kCornersAtOnce];
+        for (int k = 0; k < count; ++k) {
+          const Triangle& tri = triangles_[fan[first + static_cast<std::size_t>(k)]];
+          const int corner = tri[0] == v ? 0 : (tri[1] == v ? 1 : 2);
+          const Vec3 a = positions_[tri[(corner + 1) % 3]] - p;
+          const Vec3 b = positions_[tri[(corner + 2) % 3]] - p;
+          cosines[k] = dot(a, b) / (std::sqrt(length_squared(a)) * std::sqrt(length_squared(b)));
+          for (std::uint32_t w : tri)
+            if (w != v) row[size++] = w;
+        }
+        angles_from_cosines(cosines, count, angles);
+        for (int k = 0; k < count; ++k) sum += face_normals_[fan[first + static_cast<std::size_t>(k)]] * angles[k];
       }
       vertex_normals_[v] = normalized(sum);
       // Each neighbour appears once per triangle sharing edge (v, w): once means a boundary edge.

@@ -100,7 +100,7 @@ class SurfaceMesh {
   MeshArray<std::uint32_t> neighbour_index_;
   MeshArray<Vec3> vertex_normals_;
   MeshArray<std::uint8_t> boundary_;
-  MeshArray<double> edge_sums_;      // per triangle, for mean_edge_length_ (build only)
+  MeshArray<double> edge_sums_;      // per triangle, for mean_edge_length_ (build only, in room_)
   MeshArray<std::uint32_t> room_;    // neighbour rows gathered, then packed at its head (build only)
   Vec3 bounds_min_, bounds_max_;
   double mean_edge_length_ = 0;

@@ -3,9 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
+#include <numbers>
 #include <string>
+#include <vector>
 
+#include "core/math/angle_from_cosine.h"
+#include "core/mesh/shape_generators.h"
 #include "core/util/errors.h"
 
 namespace corrode {
@@ -63,6 +68,43 @@ TEST(SurfaceMesh, ConnectivityNormalsAndBoundary) {
   }
   EXPECT_NEAR(mesh.triangle_area(0) + mesh.triangle_area(1), 1.0, 1e-12);
   EXPECT_NEAR(mesh.bounding_diagonal(), std::sqrt(2.0), 1e-12);
+}
+
+// The angle-weighted normal one corner at a time, in the row's order, as a reference.
+Vec3 reference_normal(const SurfaceMesh& mesh, std::size_t v) {
+  Vec3 sum{};
+  for (std::uint32_t t : mesh.vertex_triangles(v)) {
+    const Triangle& tri = mesh.triangle(t);
+    const int corner = tri[0] == v ? 0 : (tri[1] == v ? 1 : 2);
+    const Vec3& p = mesh.position(v);
+    const Vec3 a = mesh.position(tri[(corner + 1) % 3]) - p;
+    const Vec3 b = mesh.position(tri[(corner + 2) % 3]) - p;
+    sum += mesh.triangle_normal(t) *
+           angle_from_cosine(dot(a, b) / (std::sqrt(length_squared(a)) * std::sqrt(length_squared(b))));
+  }
+  return normalized(sum);
+}
+
+// The corners' angles are computed a few at a time: the normals keep the bits of one corner at a
+// time, on a torus and at the hub of a fan of 41 triangles (more than one batch of corners).
+TEST(SurfaceMesh, NormalsHaveTheBitsOfOneCornerAtATime) {
+  std::vector<Vec3> positions = {{0, 0, 0.3}};
+  std::vector<Triangle> triangles;
+  constexpr std::uint32_t kSpokes = 41;
+  for (std::uint32_t k = 0; k < kSpokes; ++k) {
+    const double angle = 2 * std::numbers::pi * k / kSpokes;
+    positions.push_back({std::cos(angle), std::sin(angle), 0.05 * (k % 3)});
+    triangles.push_back({0, 1 + k, 1 + (k + 1) % kSpokes});
+  }
+  const SurfaceMesh fan(std::move(positions), std::move(triangles));
+  ASSERT_EQ(fan.vertex_triangles(0).size(), kSpokes);
+  const SurfaceMesh torus = shapes::torus(1.0, 0.3, 48, 16);
+  for (const SurfaceMesh* mesh : {&fan, &torus}) {
+    for (std::size_t v = 0; v < mesh->vertex_count(); ++v) {
+      const Vec3 want = reference_normal(*mesh, v), got = mesh->vertex_normal(v);
+      ASSERT_EQ(std::memcmp(&want, &got, sizeof want), 0) << v;
+    }
+  }
 }
 
 TEST(SurfaceMesh, InteriorVertexOfAFanIsNotOnTheBoundary) {
