@@ -309,21 +309,17 @@ void ball_curvature(const SurfaceMesh& mesh, const EdgeBends& bends,
   if (!std::isfinite(gaussian) || !std::isfinite(mean)) gaussian = mean = 0;
 }
 
-}  // namespace
-
-Curvature compute_curvature(const SurfaceMesh& mesh, double radius, Progress::Span progress) {
+// Both estimates (see compute_curvature in curvature.h) for every vertex, handed to
+// write(v, gaussian, mean, mixed_area) once each, in parallel; non-finite pairs read as flat.
+template <class Write>
+void curvature_pass(const SurfaceMesh& mesh, double radius, Progress::Span progress, Write&& write) {
   if (!std::isfinite(radius) || radius < 0)
     throw InvalidInput("curvature radius must be finite and >= 0, got " + std::to_string(radius));
   const std::size_t n = mesh.vertex_count();
   constexpr double split = 0.2;  // share of the span for the ball estimate's one-ring pass
-
-  Curvature out(n);
-  // Both estimates end alike: non-finite pairs read as flat, then kappa_1 from the pair.
-  const auto finish = [&](std::size_t v, double gaussian, double mean) {
+  const auto finish = [&](std::size_t v, double gaussian, double mean, double mixed_area) {
     if (!std::isfinite(gaussian) || !std::isfinite(mean)) gaussian = mean = 0;
-    out.gaussian[v] = gaussian;
-    out.mean[v] = mean;
-    out.max_principal[v] = max_principal(gaussian, mean);
+    write(v, gaussian, mean, mixed_area);
   };
 
   if (radius == 0) {
@@ -332,24 +328,19 @@ Curvature compute_curvature(const SurfaceMesh& mesh, double radius, Progress::Sp
         n, progress,
         [&](std::size_t v) {
           const OneRing ring = one_ring(mesh, v);
-          out.mixed_area[v] = ring.area;
           if (ring.area > 0)
-            finish(v, ring.gaussian / ring.area, ring.mean / ring.area);
+            finish(v, ring.gaussian / ring.area, ring.mean / ring.area, ring.area);
           else
-            finish(v, 0.0, 0.0);
+            finish(v, 0.0, 0.0, ring.area);
         },
         progress_chunks(n, kCheapVerticesPerChunk));
-    return out;
+    return;
   }
 
   // The ball walk reads the angle defects of the vertices it reaches: one-rings first.
   std::vector<OneRing> rings(n);
   parallel_for_reporting(
-      n, progress.part(0.0, split),
-      [&](std::size_t v) {
-        rings[v] = one_ring(mesh, v);
-        out.mixed_area[v] = rings[v].area;
-      },
+      n, progress.part(0.0, split), [&](std::size_t v) { rings[v] = one_ring(mesh, v); },
       progress_chunks(n, kCheapVerticesPerChunk));
   const EdgeBends bends = edge_bends(mesh);
   tbb::enumerable_thread_specific<WalkScratch> scratch;
@@ -358,9 +349,40 @@ Curvature compute_curvature(const SurfaceMesh& mesh, double radius, Progress::Sp
       [&](std::size_t v) {
         double gaussian, mean;
         ball_curvature(mesh, bends, rings, v, radius, scratch.local(), gaussian, mean);
-        finish(v, gaussian, mean);
+        finish(v, gaussian, mean, rings[v].area);
       },
       progress_chunks(n, kRayVerticesPerChunk));
+}
+
+// A double as the fields keep it: rounded to float, NaN as 0, and saturating at float's range:
+// curvatures of sub-micrometre triangles (1/m^2 beyond 1e38) would otherwise turn into
+// infinities the host stores and the tendency normalisation turns into NaN.
+float to_field_float(double x) {
+  constexpr double kLargest = std::numeric_limits<float>::max();
+  return std::isnan(x) ? 0.f : static_cast<float>(std::clamp(x, -kLargest, kLargest));
+}
+
+}  // namespace
+
+Curvature compute_curvature(const SurfaceMesh& mesh, double radius, Progress::Span progress) {
+  Curvature out(mesh.vertex_count());
+  curvature_pass(mesh, radius, progress, [&](std::size_t v, double gaussian, double mean, double mixed_area) {
+    out.gaussian[v] = gaussian;
+    out.mean[v] = mean;
+    out.max_principal[v] = max_principal(gaussian, mean);
+    out.mixed_area[v] = mixed_area;
+  });
+  return out;
+}
+
+CurvatureRows compute_curvature_rows(const SurfaceMesh& mesh, double radius, Progress::Span progress) {
+  const std::size_t n = mesh.vertex_count();
+  CurvatureRows out{VertexRow(n), VertexRow(n), VertexRow(n)};
+  curvature_pass(mesh, radius, progress, [&](std::size_t v, double gaussian, double mean, double) {
+    out.gaussian[v] = to_field_float(gaussian);
+    out.mean[v] = to_field_float(mean);
+    out.max_principal[v] = to_field_float(max_principal(gaussian, mean));
+  });
   return out;
 }
 

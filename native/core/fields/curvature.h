@@ -6,6 +6,7 @@
 #include <span>
 
 #include "core/mesh/surface_mesh.h"
+#include "core/mesh/vertex_row.h"
 #include "core/util/large_buffer.h"
 #include "core/util/progress.h"
 
@@ -42,5 +43,13 @@ struct Curvature {
 // finely it is meshed. Use a radius of at least two edge lengths on faceted smooth surfaces;
 // below that the facets' edges read as the sharp edges they are. mixed_area stays per one-ring.
 Curvature compute_curvature(const SurfaceMesh& mesh, double radius, Progress::Span progress);
+
+// The same three curvatures as the environment fields keep them: rounded to float, clamped to
+// float's range (NaN reads 0). Written straight into the rows, so the fields' curvature stage
+// writes 12 bytes a vertex instead of 32 and converts nothing afterwards.
+struct CurvatureRows {
+  VertexRow gaussian, mean, max_principal;
+};
+CurvatureRows compute_curvature_rows(const SurfaceMesh& mesh, double radius, Progress::Span progress);
 
 }  // namespace corrode

@@ -295,6 +295,23 @@ TEST(Curvature, ResultsDoNotDependOnThreadCount) {
   EXPECT_EQ(serial.storage, parallel.storage);  // all four arrays
 }
 
+// The rows the environment fields keep are the doubles rounded to float, for both estimates.
+TEST(Curvature, RowsAreTheDoublesAsFloats) {
+  const SurfaceMesh mesh = shapes::torus(2.0, 0.5, 64, 24);
+  for (const double radius : {0.0, 0.3}) {
+    SCOPED_TRACE(radius);
+    const Curvature doubles = curvature_of(mesh, radius);
+    Progress progress;
+    const CurvatureRows rows = compute_curvature_rows(mesh, radius, Progress::Span(progress, 0, 1, "curvature"));
+    ASSERT_EQ(rows.gaussian.size(), mesh.vertex_count());
+    for (std::size_t v = 0; v < mesh.vertex_count(); ++v) {
+      ASSERT_EQ(rows.gaussian[v], static_cast<float>(doubles.gaussian[v])) << v;
+      ASSERT_EQ(rows.mean[v], static_cast<float>(doubles.mean[v])) << v;
+      ASSERT_EQ(rows.max_principal[v], static_cast<float>(doubles.max_principal[v])) << v;
+    }
+  }
+}
+
 TEST(Curvature, RejectsBadRadiusAndHonoursCancel) {
   const SurfaceMesh mesh = shapes::icosphere(1.0, 1);
   EXPECT_THROW(curvature_of(mesh, -1), InvalidInput);

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <optional>
 #include <span>
 #include <sstream>
@@ -67,20 +66,8 @@ void validate(const FieldSettings& s) {
   check_scale("max_accessibility", s.max_accessibility);
 }
 
-// Saturating at float's range: curvatures of sub-micrometre triangles (1/m^2 beyond 1e38) would
-// otherwise turn into infinities the host stores and the tendency normalisation turns into NaN.
 // Vertices per parallel task of the passes below (each vertex alone: the split changes no bit).
 constexpr std::size_t kVerticesPerBlock = 16384;
-
-VertexRow to_float(std::span<const double> values) {
-  constexpr double kLargest = std::numeric_limits<float>::max();
-  VertexRow out(values.size());
-  parallel_blocks(values.size(), kVerticesPerBlock, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i != end; ++i)
-      out[i] = std::isnan(values[i]) ? 0.f : static_cast<float>(std::clamp(values[i], -kLargest, kLargest));
-  });
-  return out;
-}
 
 }  // namespace
 
@@ -125,10 +112,10 @@ EnvironmentFields compute_environment_fields(const SurfaceMesh& mesh,
   };
 
   {
-    const Curvature curvature = compute_curvature(mesh, settings.curvature_radius, span(0));
-    fields.curvature_max = to_float(curvature.max_principal);
-    fields.curvature_gaussian = to_float(curvature.gaussian);
-    fields.curvature_mean = to_float(curvature.mean);
+    CurvatureRows curvature = compute_curvature_rows(mesh, settings.curvature_radius, span(0));
+    fields.curvature_max = std::move(curvature.max_principal);
+    fields.curvature_gaussian = std::move(curvature.gaussian);
+    fields.curvature_mean = std::move(curvature.mean);
   }
 
   // Orientation of seed 000 sect. 4.1: the normal against gravity, -1 on undersides.
