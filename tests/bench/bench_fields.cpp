@@ -3,7 +3,8 @@
 // beside a bare replay of their identical rays (ray_replay.h) so the share of time spent outside
 // Embree is visible. Stages: mesh ingest (raw arrays to a validated SurfaceMesh, as the Python
 // binding does), curvature, the ray scene, accessibility, currents, salt, all fields, the
-// tendencies of seed 000 sect. 4.1 and the whole seawater run.
+// tendencies of seed 000 sect. 4.1 and the whole seawater run; and the non-ray stages' share of
+// the fields' time, all of them timed in turn in one process ("share").
 //
 //   corrode_bench [--sizes 10k,100k,1m,scene (default); also 4m, 1m-shuffled, or none]
 //                 [--stages ingest,curvature,...] [--json build/bench.json] [--threads N]
@@ -69,6 +70,9 @@ struct Row {
   Seconds raw_occluded;  // replay of the same rays with occlusion queries
   std::string raw_query;
   std::size_t peak_rss = 0;  // the process's max resident set right after the stage's first run
+  // "non-ray share" only: each non-ray stage's time and the fields', timed in turn (time: their sum).
+  std::vector<std::pair<std::string, Seconds>> parts;
+  Seconds fields;
 };
 
 constexpr Seconds kNever{1e300, 1e300};
@@ -171,7 +175,13 @@ std::size_t count_mismatches(std::span<const float> a, std::span<const float> b,
 // Stage keys for --stages, in run order.
 const std::vector<std::string> kStages = {"ingest", "curvature", "scene",      "accessibility",
                                           "currents", "salt",     "fields",     "tendencies",
-                                          "seawater"};
+                                          "seawater", "share"};
+
+// Rounds of the non-ray share: each round times every part once; enough rounds for about 6 s,
+// at least 3 (the 4M torus's fields take 4 s), at most 15.
+int share_rounds(const Seconds& first_round) {
+  return std::clamp(static_cast<int>(6.0 / std::max(first_round.wall, 1e-6)), 3, 15);
+}
 
 std::vector<Row> run_case(const Case& c, const std::set<std::string>& stages, bool share_rays) {
   const auto want = [&](const char* key) { return stages.count(key) != 0; };
@@ -209,7 +219,7 @@ std::vector<Row> run_case(const Case& c, const std::set<std::string>& stages, bo
   }
   if (want("curvature")) {
     rows.push_back(simple("curvature", [&] {
-      compute_curvature(mesh, settings.curvature_radius, span("curvature"));
+      compute_curvature_rows(mesh, settings.curvature_radius, span("curvature"));
     }));
   }
   std::unique_ptr<RayScene> scene;
@@ -353,6 +363,40 @@ std::vector<Row> run_case(const Case& c, const std::set<std::string>& stages, bo
     }));
     if (!std::isfinite(checksum)) std::fprintf(stderr, "warning: non-finite tendency\n");
   }
+  if (want("share")) {
+    // The non-ray stages' share of the fields' time, their timings taken in turn in this one
+    // process, round after round, the fastest of each kept: a share made of times from separate
+    // processes moved with the host's speed between them (a fifth, in one run of the suite).
+    Row r = row("non-ray share");
+    const RawArrays raw = raw_arrays(mesh);
+    const TendencyWeights weights = table2_weights();
+    EnvironmentFields round_fields;
+    std::size_t checksum = 0;
+    const std::vector<std::pair<std::string, std::function<void()>>> parts = {
+        {"mesh ingest", [&] { checksum += ingest(raw).vertex_count(); }},
+        {"curvature", [&] { checksum += compute_curvature_rows(mesh, settings.curvature_radius, span("curvature")).gaussian.size(); }},
+        {"salt", [&] { checksum += compute_salt(mesh, diagonal / 4, settings.seed, span("salt")).size(); }},
+        {"all fields", [&] { round_fields = compute_environment_fields(mesh, c.occluders, settings, progress); }},
+        {"tendencies", [&] { checksum += tendencies(round_fields, 0, weights)[0].size(); }}};
+    std::vector<Seconds> best(parts.size(), kNever);
+    const auto round = [&] {
+      const Stopwatch watch;
+      for (std::size_t k = 0; k < parts.size(); ++k) best[k] = fastest(best[k], timed(parts[k].second));
+      return watch.elapsed();
+    };
+    const int rounds = share_rounds(round());
+    for (int k = 1; k < rounds; ++k) round();
+    if (checksum == 0) std::fprintf(stderr, "warning: empty share stages\n");
+    for (std::size_t k = 0; k < parts.size(); ++k) {
+      if (parts[k].first == "all fields") {
+        r.fields = best[k];
+        continue;
+      }
+      r.parts.emplace_back(parts[k].first, best[k]);
+      r.time += best[k];
+    }
+    rows.push_back(r);
+  }
   if (want("seawater")) {
     // The whole seawater model (seed 000): the same fields, the surface graph, 69 L-system steps
     // and the transfer back, measured once: at 1M triangles a run takes seconds. "beyond fields"
@@ -424,6 +468,12 @@ void write_json(const std::string& path, int threads, const std::vector<Row>& ro
       out << ", \"rays\": " << json_number(r.rays)
           << ", \"mrays_per_s\": " << json_number(r.rays / r.time.wall / 1e6);
     }
+    if (!r.parts.empty()) {
+      out << ", \"fields_seconds\": " << json_number(r.fields.wall) << ", \"parts\": {";
+      for (std::size_t k = 0; k < r.parts.size(); ++k)
+        out << (k ? ", " : "") << "\"" << r.parts[k].first << "\": " << json_number(r.parts[k].second.wall);
+      out << "}";
+    }
     if (r.raw.wall > 0) {
       out << ", \"raw_query\": \"" << r.raw_query << "\""
           << ", \"raw_seconds\": " << json_number(r.raw.wall)
@@ -475,7 +525,7 @@ int run(int argc, char** argv) {
     } else {
       std::fprintf(stderr,
                    "usage: corrode_bench [--sizes 10k,100k,1m,4m,scene,1m-shuffled] [--stages ingest,curvature,"
-                   "scene,accessibility,currents,salt,fields,tendencies,seawater] [--json PATH] "
+                   "scene,accessibility,currents,salt,fields,tendencies,seawater,share] [--json PATH] "
                    "[--threads N] [--no-share-rays]\n");
       return 2;
     }
@@ -498,6 +548,11 @@ int run(int argc, char** argv) {
     const Case c = make_case(size);
     for (const Row& r : run_case(c, stages, share_rays)) {
       std::printf("%s\n", format_row(r).c_str());
+      if (!r.parts.empty()) {
+        std::printf("%-18s   ", "");
+        for (const auto& [name, t] : r.parts) std::printf(" %s %.4f s,", name.c_str(), t.wall);
+        std::printf(" all fields %.4f s: %.1f %%\n", r.fields.wall, 100.0 * r.time.wall / r.fields.wall);
+      }
       std::fflush(stdout);
       all.push_back(r);
     }

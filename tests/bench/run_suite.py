@@ -8,7 +8,8 @@ Runs, each (mesh, stage) as a child process whose peak resident set is read from
   - corrode_bench: mesh ingest, curvature, ray scene, accessibility, currents, salt, all fields,
     tendencies, seawater (69 iterations) on generated tori (--sizes) and a scene of five objects,
     the ray stages beside a bare Embree replay of their identical rays timed in the same process;
-    the main stages again on 1 thread at --threads-size for the speed-up on all cores;
+    the non-ray stages and all fields timed in turn in one process, for their share; the main
+    stages again on 1 thread at --threads-size for the speed-up on all cores;
   - corrode_bench_atmospheric: texel surface and 10-year runs at 512^2, 1024^2, 2048^2;
   - corrode_bench_bake: the whole bake at 1024^2, 2048^2, 4096^2;
   - in Blender (bench_blender.py, bench_bake_blender.py): Blender read, fields and write-back at
@@ -33,14 +34,20 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 TORUS_SIZES = ("10k", "100k", "1m", "4m")
 BLENDER_SIZES = ("10k", "100k", "1m")
-# One child each; the tendencies share the fields' child (they need the fields anyway).
+# One child each. The tendencies' child makes the fields it reads once, untimed: in the fields'
+# own child they would follow the fields' repeated runs, and glibc keeps some of what those give
+# back (its mmap threshold follows the largest block freed, Embree's 4 MiB), which the
+# tendencies' peak would then count (docs/performance.md, 2026-12-24, later).
+# "share" times the non-ray stages and the fields in turn in one child, for the non-ray target:
+# a share of times from separate children moves with the host's speed between them.
 FIELD_STAGES = ("ingest", "curvature", "scene", "accessibility", "currents", "salt",
-                "fields,tendencies", "seawater")
+                "fields", "tendencies", "seawater", "share")
+SHARE_ROW = "non-ray share"
 # Row names corrode_bench writes for each --stages value (what a child's rows are kept for).
 ROW_OF_STAGE = {"ingest": ["mesh ingest"], "curvature": ["curvature"], "scene": ["scene build"],
                 "accessibility": ["accessibility"], "currents": ["currents (3)"], "salt": ["salt"],
-                "fields,tendencies": ["all fields", "tendencies"],
-                "seawater": ["seawater (69)", "  beyond fields"]}
+                "fields": ["all fields"], "tendencies": ["tendencies"],
+                "seawater": ["seawater (69)", "  beyond fields"], "share": [SHARE_ROW]}
 THREAD_STAGES = ("accessibility", "currents", "fields", "seawater")
 RAY_STAGES = ("accessibility", "currents (3)")
 NON_RAY_STAGES = ("mesh ingest", "curvature", "salt", "tendencies")
@@ -117,6 +124,8 @@ def run_fields(args, binary, work, log, rows):
                     own = r.get("peak_rss_bytes") or peak
                     r.update(kind="fields", size=size, threads=data["threads"], child_peak_bytes=peak,
                              peak_bytes=max(0, min(own, peak) - baseline), texels=0)
+                    if r["stage"] == SHARE_ROW:
+                        r["peak_bytes"] = None  # a timing child: every stage's memory is its own row's
                     rows.append(r)
             say(f"  corrode_bench {size:>5} {stage:<17} {seconds:7.1f} s  peak {peak / MB:7.1f} MB")
         beyond_fields(rows, size)
@@ -245,7 +254,9 @@ def table(rows):
         last = r["mesh"]
         verts, texels, peak = r.get("vertices", 0), r.get("texels", 0), r.get("peak_bytes")
         share = None
-        if r["kind"] == "fields" and r["stage"] not in ("all fields", "seawater (69)", "  beyond fields"):
+        if r["stage"] == SHARE_ROW:
+            share = 100 * r["seconds"] / r["fields_seconds"]
+        elif r["kind"] == "fields" and r["stage"] not in ("all fields", "seawater (69)", "  beyond fields"):
             share = 100 * r["seconds"] / fields_time[r["mesh"]] if r["mesh"] in fields_time else None
         per_vertex = per_texel = None
         if peak is not None:
@@ -273,7 +284,7 @@ def scaling(rows, sizes):
     share rays there, core/fields/ray_sharing.h) scales better than linearly, not worse."""
     tori = [s for s in TORUS_SIZES if s in sizes]
     out = {}
-    for stage in [n for key in FIELD_STAGES for n in ROW_OF_STAGE[key]]:
+    for stage in [n for key in FIELD_STAGES for n in ROW_OF_STAGE[key] if n != SHARE_ROW]:
         per = {}
         for r in rows:
             if r["kind"] == "fields" and r["stage"] == stage and r["size"] in tori:
@@ -296,12 +307,21 @@ def targets(rows, scale, sizes):
         if r["kind"] == "fields" and r["stage"] in RAY_STAGES and "ratio" in r:
             check(f"{r['stage']} on {r['mesh']}: >= 80% of raw Embree ({r['raw_query']})",
                   r["ratio"] >= 0.8, f"{100 * r['ratio']:.0f}% wall, {100 * r['ratio_cpu']:.0f}% cpu")
-    by_mesh = {}
+    by_mesh, side_by_side = {}, {}
     for r in rows:
         if r["kind"] == "fields":
             by_mesh.setdefault(r["mesh"], {})[r["stage"]] = r["seconds"]
+            if r["stage"] == SHARE_ROW:
+                side_by_side[r["mesh"]] = r
     for mesh, stages in by_mesh.items():
-        if "all fields" in stages:
+        if mesh in side_by_side:
+            # Every part and the fields timed in turn in one process.
+            r = side_by_side[mesh]
+            share = r["seconds"] / r["fields_seconds"]
+            parts = ", ".join(f"{name} {1e3 * t:.1f}" for name, t in r["parts"].items())
+            check(f"non-ray stages ({', '.join(r['parts'])}) on {mesh}: <= 10% of the fields' time",
+                  share <= 0.10, f"{100 * share:.1f}% ({parts} of {1e3 * r['fields_seconds']:.0f} ms, in turn)")
+        elif "all fields" in stages:
             parts = {s: stages[s] for s in NON_RAY_STAGES if s in stages}
             share = sum(parts.values()) / stages["all fields"]
             check(f"non-ray stages ({', '.join(parts)}) on {mesh}: <= 10% of the fields' time",
