@@ -7,9 +7,11 @@
 #include <cstdint>
 #include <limits>
 #include <numbers>
+#include <span>
 #include <string>
 #include <vector>
 
+#include "core/fields/corner_terms.h"
 #include "core/fields/progress_chunks.h"
 #include "core/util/errors.h"
 #include "core/util/parallel.h"
@@ -65,27 +67,35 @@ OneRing one_ring(const SurfaceMesh& mesh, std::size_t v) {
   const Vec3& p = mesh.position(v);
   AngleSum angle_sum;
   Vec3 laplacian;  // sum over edges of (cot a + cot b)(x_i - x_j), m
-  for (const std::uint32_t t : mesh.vertex_triangles(v)) {
-    if (mesh.is_degenerate(t)) continue;
-    const Triangle& tri = mesh.triangle(t);
-    const int k = tri[0] == v ? 0 : (tri[1] == v ? 1 : 2);
-    const Vec3& q = mesh.position(tri[(k + 1) % 3]);
-    const Vec3& r = mesh.position(tri[(k + 2) % 3]);
-    const Vec3 pq = q - p, pr = r - p, qr = r - q;
-    const double twice_area = length(cross(pq, pr));
-    if (!(twice_area > 0)) continue;
-    // The angle as the argument of dot + i |cross| (accurate near 0 and pi); cotangents as
-    // cos/sin = dot/|cross|.
-    const double dot_p = dot(pq, pr), dot_q = -dot(pq, qr), dot_r = dot(pr, qr);
-    angle_sum.add(dot_p, twice_area);
-    const double cot_q = dot_q / twice_area, cot_r = dot_r / twice_area;
-    laplacian += cot_r * (p - q) + cot_q * (p - r);
-    if (dot_p < 0) {
-      out.area += mesh.triangle_area(t) / 2;  // obtuse at v
-    } else if (dot_q < 0 || dot_r < 0) {
-      out.area += mesh.triangle_area(t) / 4;  // obtuse elsewhere
-    } else {
-      out.area += (length_squared(pr) * cot_q + length_squared(pq) * cot_r) / 8;  // eq. 7
+  // The corners' terms a batch at a time (corner_terms.h), summed one corner after the other in
+  // the fan's order. The fan holds no degenerate triangle (SurfaceMesh leaves them out).
+  const std::span<const std::uint32_t> fan = mesh.vertex_triangles(v);
+  CornerBatch batch;
+  for (std::size_t first = 0; first < fan.size(); first += kCornerBatch) {
+    const int count = static_cast<int>(std::min<std::size_t>(kCornerBatch, fan.size() - first));
+    for (int c = 0; c < count; ++c) {
+      const Triangle& tri = mesh.triangle(fan[first + static_cast<std::size_t>(c)]);
+      const int k = tri[0] == v ? 0 : (tri[1] == v ? 1 : 2);
+      const Vec3& q = mesh.position(tri[(k + 1) % 3]);
+      const Vec3& r = mesh.position(tri[(k + 2) % 3]);
+      batch.qx[c] = q.x, batch.qy[c] = q.y, batch.qz[c] = q.z;
+      batch.rx[c] = r.x, batch.ry[c] = r.y, batch.rz[c] = r.z;
+    }
+    corner_terms(p, count, batch);
+    for (int c = 0; c < count; ++c) {
+      const std::uint32_t t = fan[first + static_cast<std::size_t>(c)];
+      if (!(batch.twice_area[c] > 0)) continue;
+      // The angle as the argument of dot + i |cross| (accurate near 0 and pi); cotangents as
+      // cos/sin = dot/|cross|.
+      angle_sum.add(batch.dot_p[c], batch.twice_area[c]);
+      laplacian += Vec3{batch.lap_x[c], batch.lap_y[c], batch.lap_z[c]};
+      if (batch.dot_p[c] < 0) {
+        out.area += mesh.triangle_area(t) / 2;  // obtuse at v
+      } else if (batch.dot_q[c] < 0 || batch.dot_r[c] < 0) {
+        out.area += mesh.triangle_area(t) / 4;  // obtuse elsewhere
+      } else {
+        out.area += batch.voronoi[c];  // eq. 7
+      }
     }
   }
   if (!(out.area > 0) || !std::isfinite(out.area)) return {};
