@@ -2,9 +2,10 @@
 
 #include <cmath>
 
-#if defined(__x86_64__) && defined(__GNUC__)
+#include "core/util/cpu_features.h"
+
+#if defined(CORRODE_AVX2_BUILDS)
 #include <immintrin.h>
-#define CORRODE_CORNERS_AVX2 1
 #endif
 
 namespace corrode {
@@ -28,7 +29,7 @@ void corner_scalar(const Vec3& p, int k, CornerBatch& b) {
   b.voronoi[k] = (length_squared(pr) * cot_q + length_squared(pq) * cot_r) / 8;
 }
 
-#if defined(CORRODE_CORNERS_AVX2)
+#if defined(CORRODE_AVX2_BUILDS)
 // a.x * b.x + a.y * b.y + a.z * b.z, summed left to right as dot() does.
 __attribute__((target("avx2"))) inline __m256d dot4(__m256d ax, __m256d ay, __m256d az, __m256d bx, __m256d by,
                                                     __m256d bz) {
@@ -74,15 +75,13 @@ __attribute__((target("avx2"))) int corners_avx2(const Vec3& p, int count, Corne
   }
   return k;
 }
-
-const bool kHasAvx2 = (__builtin_cpu_init(), __builtin_cpu_supports("avx2"));  // init: may run before main
 #endif
 
 }  // namespace
 
 void corner_terms(const Vec3& p, int count, CornerBatch& batch) {
   int k = 0;
-#if defined(CORRODE_CORNERS_AVX2)
+#if defined(CORRODE_AVX2_BUILDS)
   if (kHasAvx2) {
     // The last four lanes filled out with corners of no area (their terms are never read): a
     // vertex has mostly six corners, and the two past the first four cost half as much again

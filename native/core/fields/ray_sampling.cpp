@@ -5,12 +5,13 @@
 #include <cmath>
 #include <cstdint>
 
+#include "core/util/cpu_features.h"
 #include "core/util/random.h"
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
-#if defined(__x86_64__) && defined(__GNUC__)
+#if defined(CORRODE_AVX2_BUILDS)
 #include <immintrin.h>
 #endif
 
@@ -64,8 +65,7 @@ Vec3 from_frame(const Vec3& t, const Vec3& b, const Vec3& n, double cos_theta, d
   return t * (sin_theta * c) + b * (sin_theta * s) + n * cos_theta;
 }
 
-#if defined(__x86_64__) && defined(__GNUC__)
-#define CORRODE_FROM_FRAME_AVX2 1
+#if defined(CORRODE_AVX2_BUILDS)
 // from_frame four at a time where the CPU has AVX2, as the SSE2 loop below does two at a time:
 // the same operations in the same order (no FMA: the target adds none), so the same bits. The
 // directions were a fifth of a shared-ray current's time on a 1M-triangle torus.
@@ -116,7 +116,6 @@ __attribute__((target("avx2"))) int from_frame_avx2(const Vec3& t, const Vec3& b
   return k;
 }
 
-const bool kHasAvx2 = (__builtin_cpu_init(), __builtin_cpu_supports("avx2"));  // init: may run before main
 #endif
 
 // from_frame for count samples, four at a time with AVX2 or two at a time with SSE2: the same
@@ -124,7 +123,7 @@ const bool kHasAvx2 = (__builtin_cpu_init(), __builtin_cpu_supports("avx2"));  /
 void from_frame(const Vec3& t, const Vec3& b, const Vec3& n, const double* cos_theta,
                 const double* turns, int count, Vec3* out) {
   int k = 0;
-#if defined(CORRODE_FROM_FRAME_AVX2)
+#if defined(CORRODE_AVX2_BUILDS)
   if (kHasAvx2) k = from_frame_avx2(t, b, n, cos_theta, turns, count, out);
 #endif
 #if defined(__SSE2__)

@@ -9,6 +9,7 @@
 
 #include "core/fields/progress_chunks.h"
 #include "core/math/perlin_gradient.h"
+#include "core/util/cpu_features.h"
 #include "core/util/errors.h"
 #include "core/util/parallel.h"
 #include "core/util/random.h"
@@ -98,16 +99,14 @@ SolidNoise::SolidNoise(std::uint64_t seed, int octaves, double lacunarity, doubl
   return sum / total;
 }
 
-#if defined(__x86_64__) && defined(__GNUC__)
-#define CORRODE_SALT_AVX2 1
+#if defined(CORRODE_AVX2_BUILDS)
 __attribute__((target("avx2"))) double SolidNoise::fractal_avx2(const Vec3& p) const { return fractal_body(p); }
-const bool kHasAvx2 = (__builtin_cpu_init(), __builtin_cpu_supports("avx2"));  // init: may run before main
 #endif
 
 double SolidNoise::gradient(const Vec3& p) const { return gradient_body(p); }
 
 double SolidNoise::fractal(const Vec3& p) const {
-#if defined(CORRODE_SALT_AVX2)
+#if defined(CORRODE_AVX2_BUILDS)
   if (kHasAvx2) return fractal_avx2(p);
 #endif
   return fractal_body(p);

@@ -1,14 +1,15 @@
 #include "core/math/angle_from_cosine.h"
 
-#if defined(__x86_64__) && defined(__GNUC__)
+#include "core/util/cpu_features.h"
+
+#if defined(CORRODE_AVX2_BUILDS)
 #include <immintrin.h>
-#define CORRODE_ANGLES_AVX2 1
 #endif
 
 namespace corrode {
 namespace {
 
-#if defined(CORRODE_ANGLES_AVX2)
+#if defined(CORRODE_AVX2_BUILDS)
 // One step of the polynomial, p * a + c, as two roundings.
 __attribute__((target("avx2"))) inline __m256d step(__m256d p, __m256d a, double c) {
   return _mm256_add_pd(_mm256_mul_pd(p, a), _mm256_set1_pd(c));
@@ -39,15 +40,13 @@ __attribute__((target("avx2"))) int angles_avx2(const double* cosines, int count
   }
   return k;
 }
-
-const bool kHasAvx2 = (__builtin_cpu_init(), __builtin_cpu_supports("avx2"));  // init: may run before main
 #endif
 
 }  // namespace
 
 void angles_from_cosines(const double* cosines, int count, double* angles) {
   int k = 0;
-#if defined(CORRODE_ANGLES_AVX2)
+#if defined(CORRODE_AVX2_BUILDS)
   if (kHasAvx2) k = angles_avx2(cosines, count, angles);
 #endif
   for (; k < count; ++k) angles[k] = angle_from_cosine(cosines[k]);
