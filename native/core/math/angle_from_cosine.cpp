@@ -25,14 +25,8 @@ __attribute__((target("avx2"))) int angles_avx2(const double* cosines, int count
     const __m256d magnitude = _mm256_andnot_pd(sign, x);
     // |x| where |x| < 1, else 1 (NaN compares false, so it reads as 1 too)
     const __m256d a = _mm256_blendv_pd(one, magnitude, _mm256_cmp_pd(magnitude, one, _CMP_LT_OQ));
-    __m256d p = _mm256_set1_pd(-0.0012624911);
-    p = step(p, a, 0.0066700901);
-    p = step(p, a, -0.0170881256);
-    p = step(p, a, 0.0308918810);
-    p = step(p, a, -0.0501743046);
-    p = step(p, a, 0.0889789874);
-    p = step(p, a, -0.2145988016);
-    p = step(p, a, 1.5707963050);
+    __m256d p = _mm256_set1_pd(kAcosCoefficients[0]);
+    for (int c = 1; c < 8; ++c) p = step(p, a, kAcosCoefficients[c]);
     const __m256d angle = _mm256_mul_pd(_mm256_sqrt_pd(_mm256_sub_pd(one, a)), p);
     const __m256d negative = _mm256_cmp_pd(x, _mm256_setzero_pd(), _CMP_LT_OQ);
     _mm256_storeu_pd(angles + k,

@@ -8,16 +8,14 @@
 
 namespace corrode {
 
+// a7 .. a0, in the order Horner's scheme takes them (angles_from_cosines takes them too).
+inline constexpr double kAcosCoefficients[8] = {-0.0012624911, 0.0066700901, -0.0170881256, 0.0308918810,
+                                                -0.0501743046, 0.0889789874, -0.2145988016, 1.5707963050};
+
 inline double angle_from_cosine(double x) {
   const double a = std::abs(x) < 1 ? std::abs(x) : 1.0;  // NaN reads as 1, too
-  double p = -0.0012624911;
-  p = p * a + 0.0066700901;
-  p = p * a - 0.0170881256;
-  p = p * a + 0.0308918810;
-  p = p * a - 0.0501743046;
-  p = p * a + 0.0889789874;
-  p = p * a - 0.2145988016;
-  p = p * a + 1.5707963050;
+  double p = kAcosCoefficients[0];
+  for (int k = 1; k < 8; ++k) p = p * a + kAcosCoefficients[k];
   const double angle = std::sqrt(1 - a) * p;
   return x < 0 ? std::numbers::pi - angle : angle;
 }
