@@ -156,11 +156,11 @@ struct BorrowedSamples {
   explicit BorrowedSamples(const Disk& disk) : count(disk.count), nibbles((disk.count + 3) / 4) {
     for (int s = 0; s < count; ++s) {
       double weight;
-      centres[s] = disk.cone.centre(s, weight);
+      const Vec3 c = disk.cone.centre(s, weight);
       centre_terms[s] = weight * disk.intensity;
-      centre_x[s] = centres[s].x;
-      centre_y[s] = centres[s].y;
-      centre_z[s] = centres[s].z;
+      centre_x[s] = c.x;
+      centre_y[s] = c.y;
+      centre_z[s] = c.z;
     }
     // A borrowed sample that the ring saw lit, or that faces away (still water), adds its term
     // times the cosine, w_s I (C_s . N): a set of them adds (sum w_s I C_s) . N. The sums over
@@ -169,7 +169,7 @@ struct BorrowedSamples {
       for (int m = 0; m < 16; ++m) {
         Vec3 sum{0, 0, 0};
         for (int b = 0; b < 4; ++b)
-          if ((m >> b & 1) != 0 && 4 * q + b < count) sum = sum + centres[4 * q + b] * centre_terms[4 * q + b];
+          if ((m >> b & 1) != 0 && 4 * q + b < count) sum = sum + centre(4 * q + b) * centre_terms[4 * q + b];
         subset_sums[q][m] = sum;
       }
     all = count == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << count) - 1;
@@ -188,7 +188,7 @@ struct BorrowedSamples {
       bits |= static_cast<std::uint64_t>(_mm_movemask_pd(_mm_cmpgt_pd(d, _mm_setzero_pd()))) << s;
     }
 #else
-    for (int s = 0; s < count; ++s) bits |= static_cast<std::uint64_t>(dot(centres[s], n) > 0) << s;
+    for (int s = 0; s < count; ++s) bits |= static_cast<std::uint64_t>(dot(centre(s), n) > 0) << s;
 #endif
     return bits;
   }
@@ -198,10 +198,12 @@ struct BorrowedSamples {
     return sum;
   }
 
+  Vec3 centre(int s) const { return {centre_x[s], centre_y[s], centre_z[s]}; }
+
   int count, nibbles;
-  Vec3 centres[kMaxSharedSamples];
+  // C_s coordinate by coordinate (facing() reads two samples at a time); zero past count.
   alignas(16) double centre_x[kMaxSharedSamples] = {}, centre_y[kMaxSharedSamples] = {},
-                     centre_z[kMaxSharedSamples] = {};  // the same, coordinate by coordinate
+                     centre_z[kMaxSharedSamples] = {};
   double centre_terms[kMaxSharedSamples];  // weight times intensity
   Vec3 subset_sums[kMaxSharedSamples / 4][16];
   std::uint64_t all;                   // the samples [0, count)
@@ -425,7 +427,7 @@ std::vector<VertexRow> share_rays(const SurfaceMesh& mesh, const RayScene& scene
                 seen += static_cast<int>((theirs.traced >> s) & 1);
                 shone += static_cast<int>((theirs.open >> s) & 1);
               }
-              sum += b.centre_terms[s] * dot(b.centres[s], normal) * (static_cast<double>(shone) / seen);
+              sum += b.centre_terms[s] * dot(b.centre(s), normal) * (static_cast<double>(shone) / seen);
             }
             f = sum;
             if (own_rays == 0) continue;
