@@ -143,7 +143,7 @@ void SurfaceGraph::connect(const SurfaceMesh& mesh) {
     grid.for_each_near(p, r_fallback, [&](std::uint32_t j) {
       if (j == i) return;
       const double d = length(positions_[j] - p);
-      if (d >= r_fallback || !linked(mesh, i, j)) return;
+      if (d >= r_fallback || !nodes_linked(mesh, i, j)) return;
       if (d < r_edge) add(j);
       if (d < best || (d == best && j < best_j)) {
         best = d;
@@ -208,6 +208,10 @@ void SurfaceGraph::connect(const SurfaceMesh& mesh) {
 
 bool SurfaceGraph::linked(const SurfaceMesh& mesh, std::size_t i, std::size_t j) const {
   check_mesh(mesh);
+  return nodes_linked(mesh, i, j);
+}
+
+bool SurfaceGraph::nodes_linked(const SurfaceMesh& mesh, std::size_t i, std::size_t j) const {
   return surface_samples_linked(positions_[i], mesh.triangle_normal(triangles_[i]), positions_[j],
                                 mesh.triangle_normal(triangles_[j]), settings_);
 }

@@ -104,6 +104,8 @@ class SurfaceGraph {
  private:
   void sample(const SurfaceMesh& mesh);
   void connect(const SurfaceMesh& mesh);
+  // linked() without the check of the mesh, for the constructor's own mesh.
+  bool nodes_linked(const SurfaceMesh& mesh, std::size_t i, std::size_t j) const;
 
   SurfaceGraphSettings settings_;
   double spacing_ = 0.0;
