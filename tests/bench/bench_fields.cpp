@@ -210,6 +210,13 @@ std::vector<Row> run_case(const Case& c, const std::set<std::string>& stages, bo
     r.time = fastest(first, timed(repetitions(first), fn));
     return r;
   };
+  // The stages that trace nothing, timed alone below and in turn with the fields ("share").
+  const auto curvature_stage = [&] {
+    return compute_curvature_rows(mesh, settings.curvature_radius, span("curvature"));
+  };
+  const auto salt_stage = [&] { return compute_salt(mesh, diagonal / 4, settings.seed, span("salt")); };
+  const TendencyWeights weights = table2_weights();  // Table 2, for the first current (sect. 4.1)
+  const auto tendencies_stage = [&](const EnvironmentFields& of) { return tendencies(of, 0, weights); };
 
   if (want("ingest")) {
     const RawArrays raw = raw_arrays(mesh);
@@ -218,9 +225,7 @@ std::vector<Row> run_case(const Case& c, const std::set<std::string>& stages, bo
     if (vertices == 0) std::fprintf(stderr, "warning: empty ingest\n");
   }
   if (want("curvature")) {
-    rows.push_back(simple("curvature", [&] {
-      compute_curvature_rows(mesh, settings.curvature_radius, span("curvature"));
-    }));
+    rows.push_back(simple("curvature", [&] { curvature_stage(); }));
   }
   std::unique_ptr<RayScene> scene;
   if (want("scene") || want("accessibility") || want("currents")) {
@@ -337,9 +342,7 @@ std::vector<Row> run_case(const Case& c, const std::set<std::string>& stages, bo
     rows.push_back(r);
   }
   if (want("salt")) {
-    rows.push_back(simple("salt", [&] {
-      compute_salt(mesh, diagonal / 4, settings.seed, span("salt"));
-    }));
+    rows.push_back(simple("salt", [&] { salt_stage(); }));
   }
   EnvironmentFields fields;
   Seconds fields_time;
@@ -355,10 +358,9 @@ std::vector<Row> run_case(const Case& c, const std::set<std::string>& stages, bo
     // Table 2's weighted sums over the normalised fields, for the first current (sect. 4.1).
     if (fields.accessibility.empty())
       fields = compute_environment_fields(mesh, c.occluders, settings, progress);
-    const TendencyWeights weights = table2_weights();
     float checksum = 0;
     rows.push_back(simple("tendencies", [&] {
-      const auto t = tendencies(fields, 0, weights);
+      const auto t = tendencies_stage(fields);
       checksum += t[0].empty() ? 0.0f : t[0][0];
     }));
     if (!std::isfinite(checksum)) std::fprintf(stderr, "warning: non-finite tendency\n");
@@ -369,15 +371,14 @@ std::vector<Row> run_case(const Case& c, const std::set<std::string>& stages, bo
     // processes moved with the host's speed between them (a fifth, in one run of the suite).
     Row r = row("non-ray share");
     const RawArrays raw = raw_arrays(mesh);
-    const TendencyWeights weights = table2_weights();
     EnvironmentFields round_fields;
     std::size_t checksum = 0;
     const std::vector<std::pair<std::string, std::function<void()>>> parts = {
         {"mesh ingest", [&] { checksum += ingest(raw).vertex_count(); }},
-        {"curvature", [&] { checksum += compute_curvature_rows(mesh, settings.curvature_radius, span("curvature")).gaussian.size(); }},
-        {"salt", [&] { checksum += compute_salt(mesh, diagonal / 4, settings.seed, span("salt")).size(); }},
+        {"curvature", [&] { checksum += curvature_stage().gaussian.size(); }},
+        {"salt", [&] { checksum += salt_stage().size(); }},
         {"all fields", [&] { round_fields = compute_environment_fields(mesh, c.occluders, settings, progress); }},
-        {"tendencies", [&] { checksum += tendencies(round_fields, 0, weights)[0].size(); }}};
+        {"tendencies", [&] { checksum += tendencies_stage(round_fields)[0].size(); }}};
     std::vector<Seconds> best(parts.size(), kNever);
     const auto round = [&] {
       const Stopwatch watch;
