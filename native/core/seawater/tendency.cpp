@@ -7,7 +7,13 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+#include "core/math/magnitude_quantile.h"
 #include "core/util/errors.h"
 #include "core/util/parallel.h"
 
@@ -27,26 +33,10 @@ TendencyWeights table2_weights() {
 
 namespace {
 
-// The q-quantile of |values| (q in [0, 1]), by selection on a copy.
+// The q-quantile of |values| (q in [0, 1]): the k-th smallest magnitude, k = q (n - 1) rounded down.
 double abs_quantile(std::span<const float> values, double q) {
   if (values.empty()) return 0.0;
-  VertexRow magnitudes(values.size());
-  std::transform(values.begin(), values.end(), magnitudes.begin(), [](float x) { return std::fabs(x); });
-  const auto k = static_cast<std::size_t>(q * static_cast<double>(magnitudes.size() - 1));
-  std::nth_element(magnitudes.begin(), magnitudes.begin() + static_cast<std::ptrdiff_t>(k), magnitudes.end());
-  return magnitudes[k];
-}
-
-// The largest of f(values[i]) over a non-empty row, block by block.
-template <class F>
-float largest(std::span<const float> values, F f) {
-  return tbb::parallel_reduce(
-      tbb::blocked_range<std::size_t>(0, values.size(), 16384), f(values[0]),
-      [&](const tbb::blocked_range<std::size_t>& r, float best) {
-        for (std::size_t i = r.begin(); i != r.end(); ++i) best = std::max(best, f(values[i]));
-        return best;
-      },
-      [](float a, float b) { return std::max(a, b); });
+  return kth_smallest_magnitude(values, static_cast<std::size_t>(q * static_cast<double>(values.size() - 1)));
 }
 
 // Vertices per parallel task: every vertex is computed alone, so the split changes no bit.
@@ -56,6 +46,48 @@ constexpr std::size_t kGrain = 16384;
 // clamped, so a few extreme vertices (a sharp corner, a sliver) cannot flatten the rest.
 float signed_robust(float value, double scale) {
   return scale > 0 ? static_cast<float>(0.5 + 0.5 * std::clamp(value / scale, -1.0, 1.0)) : 0.5f;
+}
+
+// signed_robust(values[i], scale) for scale > 0, two at a time where there is SSE2 (the compiler
+// does not vectorise the clamp's comparisons itself): max(-1, q) and min(1, q) in that operand
+// order are std::clamp's own comparisons, NaN included, so the same bits.
+void signed_to_unit(const float* values, double scale, std::size_t count, float* to) {
+  std::size_t i = 0;
+#if defined(__SSE2__)
+  const __m128d s = _mm_set1_pd(scale), low = _mm_set1_pd(-1.0), high = _mm_set1_pd(1.0), half = _mm_set1_pd(0.5);
+  for (; i + 2 <= count; i += 2) {
+    const __m128d x = _mm_cvtps_pd(_mm_castsi128_ps(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(values + i))));
+    const __m128d q = _mm_min_pd(high, _mm_max_pd(low, _mm_div_pd(x, s)));
+    _mm_storel_epi64(reinterpret_cast<__m128i*>(to + i),
+                     _mm_castps_si128(_mm_cvtpd_ps(_mm_add_pd(half, _mm_mul_pd(half, q)))));
+  }
+#endif
+  for (; i < count; ++i) to[i] = signed_robust(values[i], scale);
+}
+
+// The largest f(x) of a non-empty row: |x| when `magnitudes`, else x. Four running maxima at a
+// time where there is SSE2 (the compiler keeps one, each waiting on the last). max(x, m) in that
+// operand order is std::max(m, x)'s comparison, and the maximum of a set is the same in any order.
+float largest(std::span<const float> values, bool magnitudes) {
+  const auto f = [magnitudes](float x) { return magnitudes ? std::fabs(x) : x; };
+  float best = f(values[0]);
+  std::size_t i = 0;
+#if defined(__SSE2__)
+  if (values.size() >= 4) {
+    const __m128 sign = _mm_set1_ps(-0.f);
+    const auto load = [&](std::size_t at) {
+      const __m128 x = _mm_loadu_ps(values.data() + at);
+      return magnitudes ? _mm_andnot_ps(sign, x) : x;
+    };
+    __m128 m = load(0);
+    for (i = 4; i + 4 <= values.size(); i += 4) m = _mm_max_ps(load(i), m);
+    float lanes[4];
+    _mm_storeu_ps(lanes, m);
+    for (float lane : lanes) best = std::max(best, lane);
+  }
+#endif
+  for (; i < values.size(); ++i) best = std::max(best, f(values[i]));
+  return best;
 }
 
 }  // namespace
@@ -81,14 +113,25 @@ FactorScales factor_scales(const EnvironmentFields& fields, std::size_t current_
   if (!fields.current.empty() && current_row >= fields.current.size())
     throw InvalidInput("current index out of range");
   FactorScales scales;
-  // The two selections are the serial part: they run side by side.
+  // The two selections side by side (each counts in parallel on long rows).
   tbb::parallel_invoke([&] { scales.max_curvature = abs_quantile(fields.curvature_max, 0.95); },
                        [&] { scales.gaussian = abs_quantile(fields.curvature_gaussian, 0.95); });
-  // Maxima block by block (exact in any order): serial, the four rows of the 1M torus took a
-  // third of the normalisation.
-  scales.top_accessibility = n ? largest(fields.accessibility, [](float x) { return x; }) : 0.f;
-  for (const auto& row : fields.current)
-    scales.strongest_current = std::max(scales.strongest_current, largest(row, [](float x) { return std::fabs(x); }));
+  // The maxima in one pass over the rows, block by block (exact in any order).
+  if (n) {
+    const auto [accessibility, current] = tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, n, 16384), std::pair{fields.accessibility[0], 0.f},
+        [&](const tbb::blocked_range<std::size_t>& r, std::pair<float, float> best) {
+          const auto block = [&r](const VertexRow& row) { return std::span<const float>(row.data() + r.begin(), r.size()); };
+          best.first = std::max(best.first, largest(block(fields.accessibility), false));
+          for (const auto& row : fields.current) best.second = std::max(best.second, largest(block(row), true));
+          return best;
+        },
+        [](std::pair<float, float> a, std::pair<float, float> b) {
+          return std::pair{std::max(a.first, b.first), std::max(a.second, b.second)};
+        });
+    scales.top_accessibility = accessibility;
+    scales.strongest_current = current;
+  }
   return scales;
 }
 
@@ -109,6 +152,34 @@ void normalised(const EnvironmentFields& fields, const FactorScales& scales, std
   f[4] = scales.strongest_current > 0 ? 0.5f + 0.5f * fields.current[current_row][v] / scales.strongest_current : 0.5f;
   // S: the salt noise is already in [0, 1].
   f[5] = fields.salt[v];
+}
+
+// Vertices a slice of the fused tendencies normalises at a time (kSlice floats a factor).
+constexpr std::size_t kSlice = 1024;
+
+// normalised() for count vertices from `first`, factor by factor: loops that vectorise, where
+// vertex by vertex they did not (the same operations, so the same bits).
+// current is the row in force, nullptr when there are no currents.
+void normalised_slice(const EnvironmentFields& fields, const FactorScales& scales, const float* current,
+                      std::size_t first, std::size_t count, float (*f)[kSlice]) {
+  const auto signed_column = [count](const float* values, double scale, float* to) {
+    if (!(scale > 0)) return std::fill(to, to + count, 0.5f);
+    signed_to_unit(values, scale, count, to);
+  };
+  signed_column(fields.curvature_max.data() + first, scales.max_curvature, f[0]);
+  signed_column(fields.curvature_gaussian.data() + first, scales.gaussian, f[1]);
+  const float* accessibility = fields.accessibility.data() + first;
+  if (scales.top_accessibility > 0)
+    for (std::size_t i = 0; i < count; ++i) f[2][i] = accessibility[i] / scales.top_accessibility;
+  else
+    std::fill(f[2], f[2] + count, 0.f);
+  const float* orientation = fields.orientation.data() + first;
+  for (std::size_t i = 0; i < count; ++i) f[3][i] = 0.5f * (1.0f - orientation[i]);
+  if (scales.strongest_current > 0)
+    for (std::size_t i = 0; i < count; ++i) f[4][i] = 0.5f + 0.5f * current[first + i] / scales.strongest_current;
+  else
+    std::fill(f[4], f[4] + count, 0.5f);
+  std::copy_n(fields.salt.data() + first, count, f[5]);
 }
 
 void check_weights(const TendencyWeights& weights) {
@@ -151,30 +222,31 @@ NormalisedFactors normalise_factors(const EnvironmentFields& fields, std::size_t
   return out;
 }
 
-std::array<VertexRow, kRustTypeCount> tendencies(const EnvironmentFields& fields, std::size_t current_row,
-                                                 const TendencyWeights& weights) {
+void tendencies(const EnvironmentFields& fields, std::size_t current_row, const TendencyWeights& weights,
+                std::array<VertexRow, kRustTypeCount>& out) {
   check_weights(weights);
   const std::size_t n = fields.orientation.size();
   const FactorScales scales = factor_scales(fields, current_row);
-  std::array<VertexRow, kRustTypeCount> out;
   for (auto& t : out) t.resize(n);
+  const float* current = fields.current.empty() ? nullptr : fields.current[current_row].data();
   // A block's factors a slice at a time in a buffer that stays in cache, never in rows of their
   // own: the rows were half the memory traffic of the 1M torus's tendencies.
-  constexpr std::size_t kSlice = 1024;
   parallel_blocks(n, kGrain, [&](std::size_t begin, std::size_t end) {
     float buffer[kFactorCount][kSlice];
     const float* x[kFactorCount];
     for (std::size_t k = 0; k < kFactorCount; ++k) x[k] = buffer[k];
     for (std::size_t first = begin; first < end; first += kSlice) {
-      const std::size_t last = std::min(end, first + kSlice);
-      for (std::size_t v = first; v < last; ++v) {
-        float f[kFactorCount];
-        normalised(fields, scales, current_row, v, f);
-        for (std::size_t k = 0; k < kFactorCount; ++k) buffer[k][v - first] = f[k];
-      }
-      weigh(weights, x, first, last, out);
+      const std::size_t count = std::min(end, first + kSlice) - first;
+      normalised_slice(fields, scales, current, first, count, buffer);
+      weigh(weights, x, first, first + count, out);
     }
   });
+}
+
+std::array<VertexRow, kRustTypeCount> tendencies(const EnvironmentFields& fields, std::size_t current_row,
+                                                 const TendencyWeights& weights) {
+  std::array<VertexRow, kRustTypeCount> out;
+  tendencies(fields, current_row, weights, out);
   return out;
 }
 

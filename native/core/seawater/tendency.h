@@ -49,5 +49,9 @@ std::array<VertexRow, kRustTypeCount> compute_tendencies(const NormalisedFactors
 // without the factor rows in between.
 std::array<VertexRow, kRustTypeCount> tendencies(const EnvironmentFields& fields, std::size_t current_row,
                                                  const TendencyWeights& weights);
+// The same into rows of the caller's (resized to the vertex count): for a row set used again,
+// current after current, whose pages are not made afresh each time.
+void tendencies(const EnvironmentFields& fields, std::size_t current_row, const TendencyWeights& weights,
+                std::array<VertexRow, kRustTypeCount>& out);
 
 }  // namespace corrode

@@ -131,5 +131,28 @@ TEST(Tendency, WithoutFactorRowsTheSameBitsForEveryCurrentAndWeights) {
   EXPECT_THROW(tendencies(f, 0, weights), InvalidInput);
 }
 
+TEST(Tendency, RowsUsedAgainGetTheSameBitsAsFreshOnes) {
+  // The seawater run's per-node form fills one row set current after current.
+  const std::size_t n = 70001;  // above the length from which the curvature scales are counted
+  EnvironmentFields f = fields_of(n, 2);
+  for (std::size_t v = 0; v < n; ++v) {
+    const float x = static_cast<float>(v) / n;
+    f.curvature_max[v] = 2.8f + 0.1f * std::sin(50 * x);  // a torus-like, nearly even curvature
+    f.curvature_gaussian[v] = std::sin(21 * x) * std::exp(4 * x);
+    f.accessibility[v] = 0.02f * x;
+    f.orientation[v] = std::sin(3 * x);
+    f.salt[v] = x;
+    f.current[0][v] = std::cos(11 * x);
+    f.current[1][v] = -x;
+  }
+  std::array<VertexRow, kRustTypeCount> rows;
+  for (auto& row : rows) row.assign(123, -7.f);  // another length, other values
+  for (std::size_t current : {0u, 1u, 0u}) {
+    tendencies(f, current, table2_weights(), rows);
+    EXPECT_EQ(rows, tendencies(f, current, table2_weights())) << current;
+    EXPECT_EQ(rows, compute_tendencies(normalise_factors(f, current), table2_weights())) << current;
+  }
+}
+
 }  // namespace
 }  // namespace corrode

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <string>
-#include <utility>
 
 #include "core/util/errors.h"
 
@@ -19,13 +18,14 @@ CurrentTendencies::CurrentTendencies(const SurfaceMesh& mesh, const SurfaceGraph
     per_vertex_.resize(count_);
   else
     per_node_.resize(count_);
+  // Per node, one set of vertex rows serves every current in turn (on the 1M torus 12 MB of
+  // fresh pages a current, which the kernel zeroes at some 2 ns a vertex).
+  std::array<VertexRow, kRustTypeCount> scratch;
   for (std::size_t c = 0; c < count_; ++c) {
-    auto per_vertex = tendencies(fields, c, weights);
-    if (form == Form::PerVertex) {
-      per_vertex_[c] = std::move(per_vertex);
-    } else {
+    auto& per_vertex = form == Form::PerVertex ? per_vertex_[c] : scratch;
+    tendencies(fields, c, weights, per_vertex);
+    if (form == Form::PerNode)
       for (std::size_t t = 0; t < kRustTypeCount; ++t) per_node_[c][t] = graph.vertices_to_nodes(mesh, per_vertex[t]);
-    }
   }
 }
 
