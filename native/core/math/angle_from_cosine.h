@@ -25,4 +25,19 @@ inline double angle_from_cosine(double x) {
 // normals the polynomial's chain of multiplies and adds was a third of the pass.
 void angles_from_cosines(const double* cosines, int count, double* angles);
 
+// count pairs of vectors (a, b), coordinate by coordinate.
+struct VectorPairs {
+  const double *ax, *ay, *az, *bx, *by, *bz;
+};
+
+// The cosine of a pair as a mesh's corner takes it, in Vec3's order of operations.
+inline double cosine_between(double ax, double ay, double az, double bx, double by, double bz) {
+  return (ax * bx + ay * by + az * bz) / (std::sqrt(ax * ax + ay * ay + az * az) * std::sqrt(bx * bx + by * by + bz * bz));
+}
+
+// angle_from_cosine(cosine_between(a, b)) of each pair, four at a time where the CPU has AVX2
+// (the same bits, as above). In a mesh's normals the cosine's two square roots and division,
+// corner after corner, were the pass's longest wait once the polynomial was batched.
+void angles_between(const VectorPairs& pairs, int count, double* angles);
+
 }  // namespace corrode

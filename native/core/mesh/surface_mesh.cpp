@@ -196,7 +196,7 @@ void SurfaceMesh::build_vertex_normals_and_neighbours() {
   parallel_blocks(n, kGrain, [&](std::size_t begin, std::size_t end) {
     for (std::size_t v = begin; v < end; ++v) {
       // Angle-weighted normal, summed in the row's (ascending triangle) order; the corners'
-      // angles a few at a time (angles_from_cosines), the sum still one corner after the other.
+      // angles a few at a time (angles_between), the sum still one corner after the other.
       Vec3 sum{};
       std::uint32_t* row = room_.data() + 2 * vertex_triangle_start_[v];
       std::size_t size = 0;
@@ -204,17 +204,18 @@ void SurfaceMesh::build_vertex_normals_and_neighbours() {
       const Vec3& p = positions_[v];
       for (std::size_t first = 0; first < fan.size(); first += kCornersAtOnce) {
         const int count = static_cast<int>(std::min(kCornersAtOnce, fan.size() - first));
-        double cosines[kCornersAtOnce], angles[kCornersAtOnce];
+        double edges[6][kCornersAtOnce], angles[kCornersAtOnce];  // a and b, coordinate by coordinate
         for (int k = 0; k < count; ++k) {
           const Triangle& tri = triangles_[fan[first + static_cast<std::size_t>(k)]];
           const int corner = tri[0] == v ? 0 : (tri[1] == v ? 1 : 2);
           const Vec3 a = positions_[tri[(corner + 1) % 3]] - p;
           const Vec3 b = positions_[tri[(corner + 2) % 3]] - p;
-          cosines[k] = dot(a, b) / (std::sqrt(length_squared(a)) * std::sqrt(length_squared(b)));
+          edges[0][k] = a.x, edges[1][k] = a.y, edges[2][k] = a.z;
+          edges[3][k] = b.x, edges[4][k] = b.y, edges[5][k] = b.z;
           for (std::uint32_t w : tri)
             if (w != v) row[size++] = w;
         }
-        angles_from_cosines(cosines, count, angles);
+        angles_between({edges[0], edges[1], edges[2], edges[3], edges[4], edges[5]}, count, angles);
         for (int k = 0; k < count; ++k) sum += face_normals_[fan[first + static_cast<std::size_t>(k)]] * angles[k];
       }
       vertex_normals_[v] = normalized(sum);
