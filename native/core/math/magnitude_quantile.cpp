@@ -19,8 +19,9 @@ namespace {
 // integer that grows with it (-0 and +0 alike are 0, NaN above +inf).
 std::uint32_t magnitude_bits(float x) { return std::bit_cast<std::uint32_t>(x) & 0x7fffffffu; }
 
-// Rows shorter than this are selected on a copy: counting costs more than it saves.
-constexpr std::size_t kCountingFrom = std::size_t{1} << 14;
+// Shorter rows are selected on a copy, where the passes' setup outweighs the copy (20 000
+// spread values: 19 against 50 us; 50 000: 245 against 80 us).
+constexpr std::size_t kCountingFrom = std::size_t{1} << 15;
 constexpr std::size_t kGrain = std::size_t{1} << 15;
 
 // The 31 bits are found in three counting passes, top bits first; a thread's 2048 counts stay in

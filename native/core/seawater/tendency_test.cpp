@@ -133,7 +133,7 @@ TEST(Tendency, WithoutFactorRowsTheSameBitsForEveryCurrentAndWeights) {
 
 TEST(Tendency, RowsUsedAgainGetTheSameBitsAsFreshOnes) {
   // The seawater run's per-node form fills one row set current after current.
-  const std::size_t n = 70001;  // above the length from which the curvature scales are counted
+  const std::size_t n = 70001;  // above the length from which the curvature scales are counted (32768)
   EnvironmentFields f = fields_of(n, 2);
   for (std::size_t v = 0; v < n; ++v) {
     const float x = static_cast<float>(v) / n;
