@@ -42,7 +42,8 @@ __attribute__((target("avx2"))) inline __m256d dot(__m256d x0, __m256d y0, __m25
 
 // cosine_between in four lanes, operation for operation. The last one to three pairs too, their
 // lanes loaded and stored under a mask: a vertex of six corners has two past its four, and one
-// at a time they took a quarter of the pass. The lanes left out read 0 and give NaN, unstored.
+// at a time they took a quarter of the angles' time. The lanes left out read 0 and give NaN,
+// unstored.
 __attribute__((target("avx2"))) int angles_between_avx2(const VectorPairs& v, int count, double* angles) {
   for (int k = 0; k < count; k += 4) {
     const __m256i lanes = _mm256_cmpgt_epi64(_mm256_set1_epi64x(count - k), _mm256_setr_epi64x(0, 1, 2, 3));
