@@ -27,7 +27,7 @@ constexpr std::size_t kGrain = std::size_t{1} << 15;
 // The 31 bits are found in three counting passes, top bits first; a thread's 2048 counts stay in
 // the first-level cache.
 constexpr int kPassBits[] = {11, 10, 10};
-constexpr std::size_t kMaxBins = std::size_t{1} << 11;
+constexpr std::size_t kMaxBins = std::size_t{1} << std::ranges::max(kPassBits);
 using Counts = std::array<std::uint32_t, kMaxBins>;
 
 float select_on_copy(std::span<const float> values, std::size_t k) {
