@@ -18,3 +18,5 @@ find_package(pybind11 CONFIG REQUIRED)
 if(CORRODE_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()
+# nlohmann/json reads the look's node-graph definition (core/appearance/look_graph.cpp).
+find_package(nlohmann_json 3 REQUIRED)

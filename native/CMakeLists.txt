@@ -10,7 +10,8 @@ target_compile_definitions(corrode_core PRIVATE CORRODE_EMBREE_MAJOR=${CORRODE_E
 find_package(ZLIB REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ISAL REQUIRED IMPORTED_TARGET libisal)
-target_link_libraries(corrode_core PUBLIC TBB::tbb PRIVATE embree OpenEXR::OpenEXRCore Imath::Imath ZLIB::ZLIB PkgConfig::ISAL)
+target_link_libraries(corrode_core PUBLIC TBB::tbb PRIVATE embree OpenEXR::OpenEXRCore Imath::Imath ZLIB::ZLIB PkgConfig::ISAL
+  nlohmann_json::nlohmann_json)
 
 file(GLOB CORRODE_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/*.cpp)
 pybind11_add_module(corrode_python MODULE ${CORRODE_PYTHON_SOURCES})
@@ -29,3 +30,15 @@ target_compile_definitions(corrode_cli_lib PRIVATE CORRODE_VERSION="${PROJECT_VE
 add_executable(corrode_cli ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp)
 set_target_properties(corrode_cli PROPERTIES OUTPUT_NAME corrode RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 target_link_libraries(corrode_cli PRIVATE corrode_cli_lib)
+
+# The look's node graph (shaders/rust_look.json), embedded in the core: the baker and the CLI
+# evaluate the same definition the add-on builds into the material (core/appearance/rust_look.h).
+set(CORRODE_LOOK_DEFINITION ${CMAKE_SOURCE_DIR}/shaders/rust_look.json)
+set(CORRODE_LOOK_EMBEDDED ${CMAKE_CURRENT_BINARY_DIR}/generated/rust_look_definition.inc)
+add_custom_command(OUTPUT ${CORRODE_LOOK_EMBEDDED}
+  COMMAND ${CMAKE_COMMAND} -DINPUT=${CORRODE_LOOK_DEFINITION} -DOUTPUT=${CORRODE_LOOK_EMBEDDED}
+    -P ${CMAKE_SOURCE_DIR}/cmake/EmbedText.cmake
+  DEPENDS ${CORRODE_LOOK_DEFINITION} ${CMAKE_SOURCE_DIR}/cmake/EmbedText.cmake
+  COMMENT "Embedding shaders/rust_look.json")
+target_sources(corrode_core PRIVATE ${CORRODE_LOOK_EMBEDDED})
+target_include_directories(corrode_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

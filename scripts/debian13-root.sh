@@ -39,6 +39,7 @@ PACKAGES=(
   cmake make g++ g++-14 pkgconf
   pybind11-dev python3-dev python3-numpy python3-pytest
   libembree-dev libopenmesh-dev libopenexr-dev libtbb-dev libgtest-dev libpng-dev zlib1g-dev libisal-dev
+  nlohmann-json3-dev
   blender xvfb xauth
   zip unzip ca-certificates
 )

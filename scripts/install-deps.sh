@@ -6,6 +6,7 @@ set -euo pipefail
 PACKAGES=(
   cmake make g++ pkg-config
   libembree-dev libopenmesh-dev libopenexr-dev libpng-dev zlib1g-dev libisal-dev libtbb-dev pybind11-dev libgtest-dev
+  nlohmann-json3-dev
   python3-dev python3-numpy python3-pytest
   blender xvfb xauth
   debootstrap

@@ -352,9 +352,10 @@ contact, differential aeration, the random walk over the texels of MESH's UV lay
 metal has lost the mass the law gives after --years, and writes to DIR, NAME being MESH's file
 name without extension:
   NAME_rust.exr     every map as a 32-bit float channel: loss (m), hole, magnetite, hematite,
-                    goethite, lepidocrocite, maghemite, porosity, roughness, age (years, -1 clean),
-                    coverage
-  NAME_rust.ply     the mesh with the per-vertex means as float properties rust_loss .. rust_age
+                    goethite, lepidocrocite, maghemite, age (years, -1 clean), front (m to the
+                    rust's front, > 0 on rust), through (loss / thickness), coverage
+  NAME_rust.ply     the mesh with the per-vertex means as float properties rust_loss .. rust_age,
+                    and what the look reads: rust_color_r/g/b, rust_thickness (m), rust_front (m)
   NAME_report.json  lost and target mass, areas, start points, steps, galvanic factor, settings
 MESH must carry UV coordinates (OBJ vt, PLY u v / s t, OFF texcoords, OM); units are metres.
 

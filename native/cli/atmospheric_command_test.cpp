@@ -122,8 +122,8 @@ TEST(CliAtmospheric, WritesMapsVerticesAndReport) {
     channels.emplace_back(c.name());
     EXPECT_EQ(c.channel().type, Imf::FLOAT) << c.name();
   }
-  std::vector<std::string> expected = {"loss",          "hole",      "magnetite", "hematite", "goethite", "lepidocrocite",
-                                       "maghemite",     "porosity",  "roughness", "age",      "coverage"};
+  std::vector<std::string> expected = {"loss",      "hole", "magnetite", "hematite", "goethite", "lepidocrocite",
+                                       "maghemite", "age",  "front",     "through",  "coverage"};
   std::sort(expected.begin(), expected.end());  // OpenEXR lists channels by name
   EXPECT_EQ(channels, expected);
 
@@ -133,7 +133,8 @@ TEST(CliAtmospheric, WritesMapsVerticesAndReport) {
   EXPECT_NE(header.find("element vertex 16\n"), std::string::npos);
   EXPECT_NE(header.find("element face 18\n"), std::string::npos);
   for (const char* name : {"rust_loss", "rust_hole", "rust_magnetite", "rust_hematite", "rust_goethite",
-                           "rust_lepidocrocite", "rust_maghemite", "rust_porosity", "rust_roughness", "rust_age"})
+                           "rust_lepidocrocite", "rust_maghemite", "rust_age", "rust_color_r", "rust_color_g",
+                           "rust_color_b", "rust_thickness", "rust_front"})
     EXPECT_NE(header.find(std::string("property float ") + name + "\n"), std::string::npos) << name;
   EXPECT_EQ(header.find("coverage"), std::string::npos);
 }

@@ -92,4 +92,10 @@ py::array_t<float> to_numpy(std::span<const float> values) {
   return out;
 }
 
+py::array_t<float> color_array(std::span<const float> values) {
+  py::array_t<float> out({static_cast<py::ssize_t>(values.size() / 3), py::ssize_t{3}});
+  std::copy(values.begin(), values.end(), out.mutable_data());
+  return out;
+}
+
 }  // namespace corrode::python

@@ -28,5 +28,7 @@ using MeshPair = std::tuple<py::array, py::array>;
 std::vector<SurfaceMesh> meshes_from_pairs(const std::vector<MeshPair>& pairs, const std::string& what);
 // 1D float32 array of a copy of values.
 py::array_t<float> to_numpy(std::span<const float> values);
+// 3N interleaved values as an (N, 3) array (colours).
+py::array_t<float> color_array(std::span<const float> values);
 
 }  // namespace corrode::python

@@ -1,15 +1,20 @@
-// corrode._native.brdf_parameters: rust layers to BRDF parameters; corrode._native.noise_texture_fac:
-// Blender's Noise Texture node at given points (native/core/appearance).
+// corrode._native.noise_texture_fac: Blender's Noise Texture node at given points;
+// corrode._native.evaluate_look: the look's node graph at given points (native/core/appearance).
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
 
 #include <cmath>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "array_input.h"
 #include "bindings.h"
 #include "core/appearance/blender_noise.h"
-#include "core/appearance/rust_brdf.h"
+#include "core/appearance/look_graph.h"
+#include "core/appearance/look_settings.h"
+#include "core/appearance/rust_look.h"
 #include "core/util/errors.h"
 
 namespace corrode::python {
@@ -17,38 +22,6 @@ namespace corrode::python {
 namespace {
 
 using FloatArray = py::array_t<float, py::array::c_style | py::array::forcecast>;
-
-py::dict brdf_parameters(const py::dict& layers, std::size_t vertex_count, double metal_roughness,
-                         double rust_roughness_factor, double rust_porosity, double optical_density) {
-  // Keep the converted arrays alive while the spans point into them.
-  std::vector<FloatArray> kept;
-  const auto layer = [&](const std::string& name) -> std::span<const float> {
-    if (!layers.contains(name)) return {};
-    FloatArray a = layers[py::str(name)].cast<FloatArray>();
-    if (a.ndim() != 1) throw InvalidInput("layer '" + name + "' must be one-dimensional");
-    kept.push_back(a);
-    return {a.data(), static_cast<std::size_t>(a.shape(0))};
-  };
-  RustLayers view;
-  for (std::size_t c = 0; c < kConstituentCount; ++c) view.constituent[c] = layer(std::string(kConstituentNames[c]));
-  view.deposit = layer("deposit");
-  view.pit = layer("pit");
-  view.crack = layer("crack");
-  AppearanceSettings settings{metal_roughness, rust_roughness_factor, rust_porosity, optical_density};
-  BrdfParameters p;
-  {
-    py::gil_scoped_release release;
-    p = layers_to_brdf(view, vertex_count, settings);
-  }
-  py::dict out;
-  py::array_t<float> color({static_cast<py::ssize_t>(vertex_count), py::ssize_t{3}});
-  std::copy(p.color.begin(), p.color.end(), color.mutable_data());
-  out["color"] = color;
-  out["roughness"] = to_numpy(p.roughness);
-  out["metallic"] = to_numpy(p.metallic);
-  out["porosity"] = to_numpy(p.porosity);
-  return out;
-}
 
 // The node's Fac at each row of points ((N, 3) float32/float64), as float64 (N,).
 py::array_t<double> noise_texture_fac(const py::array& points, double scale, double detail, double roughness,
@@ -73,18 +46,86 @@ py::array_t<double> noise_texture_fac(const py::array& points, double scale, dou
   return out;
 }
 
+// The look graph (the embedded rust look, or `definition`) at `count` points. inputs: name ->
+// a number or (3,) for every point, or (count,) / (count, 3) per point; unnamed inputs take their
+// defaults. Returns output name -> float32 (count,) or (count, 3).
+py::dict evaluate_look(const py::dict& inputs, std::size_t count, const std::optional<std::string>& definition) {
+  std::optional<LookGraph> own;
+  if (definition) own.emplace(*definition);
+  const LookGraph& graph = own ? *own : rust_look_graph();
+  LookEvaluator evaluator(graph);
+  std::vector<std::vector<float>> planes;  // per point inputs, plane by plane
+  for (const auto& [key, value] : inputs) {
+    const std::string name = key.cast<std::string>();
+    const std::size_t index = graph.input(name);
+    const bool vector = graph.inputs()[index].kind == LookValueKind::Vector;
+    FloatArray a = py::reinterpret_borrow<py::object>(value).cast<FloatArray>();
+    const auto bad = [&] {
+      return InvalidInput("input '" + name + "' must be a number" + (vector ? ", (3,)" : "") + " or (" +
+                          std::to_string(count) + (vector ? ", 3)" : ",)") + " values");
+    };
+    for (py::ssize_t i = 0; i < a.size(); ++i)
+      if (!std::isfinite(a.data()[i])) throw InvalidInput("input '" + name + "' has a non-finite value");
+    if (a.ndim() == 0 || (vector && a.ndim() == 1 && a.shape(0) == 3 && count != 3)) {
+      if (vector && a.size() != 3) throw bad();
+      const float* v = a.data();
+      evaluator.set_uniform(index, v[0], vector ? v[1] : 0.f, vector ? v[2] : 0.f);
+      continue;
+    }
+    const int components = vector ? 3 : 1;
+    if (static_cast<std::size_t>(a.shape(0)) != count || (vector ? a.ndim() != 2 || a.shape(1) != 3 : a.ndim() != 1))
+      throw bad();
+    const std::size_t first = planes.size();
+    for (int c = 0; c < components; ++c) {
+      planes.emplace_back(count);
+      for (std::size_t i = 0; i < count; ++i) planes.back()[i] = a.data()[i * components + c];
+    }
+    evaluator.set_varying(index, planes[first].data(), vector ? planes[first + 1].data() : nullptr,
+                          vector ? planes[first + 2].data() : nullptr);
+  }
+  std::vector<std::vector<float>> out(graph.outputs().size() * 3, std::vector<float>(count));
+  for (std::size_t o = 0; o < graph.outputs().size(); ++o)
+    evaluator.bind_output(o, out[3 * o].data(), out[3 * o + 1].data(), out[3 * o + 2].data());
+  {
+    py::gil_scoped_release release;
+    evaluator.run(count);
+  }
+  py::dict result;
+  for (std::size_t o = 0; o < graph.outputs().size(); ++o) {
+    const bool vector = graph.outputs()[o].kind == LookValueKind::Vector;
+    if (vector) {
+      py::array_t<float> a({static_cast<py::ssize_t>(count), py::ssize_t{3}});
+      float* d = a.mutable_data();
+      for (std::size_t i = 0; i < count; ++i)
+        for (int c = 0; c < 3; ++c) d[3 * i + c] = out[3 * o + c][i];
+      result[py::str(graph.outputs()[o].name)] = a;
+    } else {
+      result[py::str(graph.outputs()[o].name)] = to_numpy(out[3 * o]);
+    }
+  }
+  return result;
+}
+
 }  // namespace
 
 void bind_appearance(py::module_& m) {
-  m.def("brdf_parameters", &brdf_parameters, py::arg("layers"), py::arg("vertex_count"),
-        py::arg("metal_roughness"), py::arg("rust_roughness_factor"), py::arg("rust_porosity"),
-        py::arg("optical_density"), "Rust layers to BRDF parameters (see corrode.sim.brdf_parameters).");
   m.def("noise_texture_fac", &noise_texture_fac, py::arg("points"), py::arg("scale"), py::arg("detail"),
         py::arg("roughness"), py::arg("wrap_coordinates") = true,
         "Fac of Blender's Noise Texture node (3D, fBm, normalized, lacunarity 2, distortion 0) at each of "
         "points ((N, 3) float32/float64), as a float64 (N,) array. wrap_coordinates: repeat every 100000 "
         "like Blender 4.x (True) or not, like Blender 3.4 (False); the two agree while every octave's "
         "|point * scale * 2^octave| < 100000.");
+  m.def(
+      "steel_appearance",
+      [](const std::string& name) {
+        const SteelLook s = steel_look(steel_condition(name));
+        return py::make_tuple(py::make_tuple(s.color.r, s.color.g, s.color.b), s.roughness, s.metallic);
+      },
+      py::arg("steel"), "Bare steel's ((r, g, b) linear base colour, roughness, metallic) by condition name.");
+  m.def("evaluate_look", &evaluate_look, py::arg("inputs"), py::arg("count"), py::arg("definition") = py::none(),
+        "The look's node graph (the embedded shaders/rust_look.json, or the JSON text `definition`) at "
+        "`count` points: inputs name -> number, (3,), (count,) or (count, 3); returns name -> (count,) or "
+        "(count, 3) float32.");
 }
 
 }  // namespace corrode::python

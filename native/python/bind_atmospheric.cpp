@@ -93,9 +93,6 @@ AtmosphericSettings settings_from(const py::dict& options, const py::tuple& law)
   get("aeration_distance", s.aeration.distance);
   get("aeration_jump", s.aeration.jump);
   get("aeration_rays", s.aeration.rays);
-  get("porosity", s.porosity);
-  get("metal_roughness", s.metal_roughness);
-  get("roughness_factor", s.roughness_factor);
   get("seed", s.seed);
   return s;
 }

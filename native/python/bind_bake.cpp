@@ -12,6 +12,7 @@
 
 #include "array_input.h"
 #include "bindings.h"
+#include "look_input.h"
 #include "call_context.h"
 #include "core/bake/exr_writer.h"
 #include "core/bake/layer_bake.h"
@@ -65,45 +66,10 @@ std::span<const float> corner_array(const std::optional<FloatArray>& array, std:
   return {array->data(), static_cast<std::size_t>(array->size())};
 }
 
-// The boundary detail's settings by their Python names, read and written through one table.
-struct DetailField {
-  const char* name;
-  double BoundaryDetailSettings::*member;
-};
-constexpr DetailField kDetailFields[] = {
-    {"edge_noise", &BoundaryDetailSettings::edge_noise},
-    {"noise_scale", &BoundaryDetailSettings::noise_scale},
-    {"noise_detail", &BoundaryDetailSettings::noise_detail},
-    {"noise_roughness", &BoundaryDetailSettings::noise_roughness},
-    {"edge_band", &BoundaryDetailSettings::edge_band},
-    {"edge_bump", &BoundaryDetailSettings::edge_bump},
-    {"scale_bump", &BoundaryDetailSettings::scale_bump},
-    {"scale_bump_scale", &BoundaryDetailSettings::scale_bump_scale},
-    {"pit_depth", &BoundaryDetailSettings::pit_depth},
-};
-
-BoundaryDetailSettings detail_from(const py::dict& d) {
-  BoundaryDetailSettings s;
-  for (const auto& item : d) {
-    const std::string key = item.first.cast<std::string>();
-    const auto field = std::find_if(std::begin(kDetailFields), std::end(kDetailFields),
-                                    [&](const DetailField& f) { return key == f.name; });
-    if (field == std::end(kDetailFields)) throw InvalidInput("unknown boundary detail setting '" + key + "'");
-    s.*(field->member) = item.second.cast<double>();
-  }
-  return s;
-}
-
-py::dict detail_dict(const BoundaryDetailSettings& s) {
-  py::dict d;
-  for (const DetailField& f : kDetailFields) d[f.name] = s.*(f.member);
-  return d;
-}
-
 py::dict bake_pbr(const py::array& vertices, const py::array& triangles, const FloatArray& uvs,
                   const LayerList& vertex_layers, const LayerList& texel_layers,
                   const std::optional<FloatArray>& corner_normals, const std::optional<FloatArray>& corner_tangents,
-                  int width, int height, int margin, const py::dict& detail, const std::string& directory,
+                  int width, int height, int margin, const py::dict& look, const std::string& directory,
                   const std::string& name, bool exr, bool png, const std::vector<std::string>& presets, int threads,
                   const py::object& progress_callback) {
   SurfaceMesh mesh = mesh_from_arrays(vertices, triangles, "mesh");
@@ -126,7 +92,7 @@ py::dict bake_pbr(const py::array& vertices, const py::array& triangles, const F
   request.width = width;
   request.height = height;
   request.margin = margin;
-  request.detail = detail_from(detail);
+  request.look = look_from(look);
   request.directory = directory;
   request.name = name;
   request.exr = exr;
@@ -144,7 +110,7 @@ py::dict bake_pbr(const py::array& vertices, const py::array& triangles, const F
   out["height_range"] = py::make_tuple(result.height_min, result.height_max);
   out["covered_texels"] = result.covered_texels;
   out["rust_texels"] = result.rust_texels;
-  out["detail"] = detail_dict(result.detail);
+  out["look"] = look_dict(request.look);
   out["seconds"] = seconds;
   return out;
 }
@@ -157,11 +123,10 @@ void bind_bake(py::module_& m) {
         py::arg("threads"), py::arg("progress"), "Bake per-vertex layers into one OpenEXR (see corrode.sim.bake_maps).");
   m.def("bake_pbr", &bake_pbr, py::arg("vertices"), py::arg("triangles"), py::arg("uvs"), py::arg("vertex_layers"),
         py::arg("texel_layers"), py::arg("corner_normals"), py::arg("corner_tangents"), py::arg("width"),
-        py::arg("height"), py::arg("margin"), py::arg("detail"), py::arg("directory"), py::arg("name"), py::arg("exr"),
+        py::arg("height"), py::arg("margin"), py::arg("look"), py::arg("directory"), py::arg("name"), py::arg("exr"),
         py::arg("png"), py::arg("presets"), py::arg("threads"), py::arg("progress"),
         "The whole bake of docs/baking.md: layers EXR, PBR maps, presets, report (see corrode.sim.bake_maps).");
-  m.def("boundary_detail_defaults", [] { return detail_dict(BoundaryDetailSettings{}); },
-        "The native defaults of the boundary detail (0 scales: derived from the mesh's size).");
+  m.def("look_defaults", [] { return look_dict(LookSettings{}); }, "The look's default settings.");
 }
 
 }  // namespace corrode::python

@@ -30,6 +30,7 @@ py::dict simulate_seawater(const py::array& vertices, const py::array& triangles
     if (options.contains(key)) target = options[key].cast<std::decay_t<decltype(target)>>();
   };
   get("iterations", s.iterations);
+  get("years", s.years);
   get("seed", s.seed);
   get("steps_per_current", s.steps_per_current);
   get("steady_current", s.steady_current);
@@ -76,6 +77,10 @@ py::dict simulate_seawater(const py::array& vertices, const py::array& triangles
     out[py::str(std::string(kRustTypeNames[t]))] = to_numpy(r.layer[t]);
   out["blister_height"] = to_numpy(r.blister_height);
   out["age"] = to_numpy(r.age);
+  out["loss"] = to_numpy(r.loss);
+  out["color"] = color_array(r.look.color);
+  out["thickness"] = to_numpy(r.look.thickness);
+  out["front"] = to_numpy(r.look.front);
   const auto steps = static_cast<py::ssize_t>(r.history.size());
   py::array_t<std::int64_t> living(steps), torpid(steps), buds(steps), current(steps);
   py::array_t<std::int64_t> rusted({steps, static_cast<py::ssize_t>(kRustTypeCount)});

@@ -3,15 +3,15 @@
     blender -b --factory-startup --python-exit-code 1 -P tests/bench/bench_bake_blender.py -- \\
         --addon build/addon [--resolution 4096] [--json build/bench_bake_blender.json]
 
-On one generated torus with a UV map and rust layers per vertex (smooth noise patches turned into
-rust_color / rust_roughness / rust_metallic by corrode.sim.brdf_parameters, as a run writes them)
-it times:
+On one generated torus with a UV map and rust layers per vertex (smooth noise patches, and
+rust_color / rust_roughness / rust_metallic of the look evaluated at the vertices by
+corrode.sim.evaluate_look) it times:
   - Corrode: corrode.sim.bake_maps, the full set (layers EXR, base colour, roughness, metallic,
-    tangent normal, height, opacity) as EXR, with the boundary detail;
+    tangent normal, height, opacity) as EXR, with the look's detail (docs/look.md);
   - Cycles: the same six PBR channels baked the way an artist would in Blender — an EMIT bake of
     each per-vertex attribute (base colour, roughness, metallic, height, opacity; 1 sample) and a
     NORMAL bake (tangent space) — each into a float image of the same size, saved as EXR.
-Cycles interpolates the attributes only (no boundary detail), so the ratio is conservative.
+Cycles interpolates the attributes only (none of the look's detail), so the ratio is conservative.
 """
 
 import argparse
@@ -74,8 +74,9 @@ def rust_layers(sim, verts):
               "blister": (1e-3 * density * (np.sin(9 * z) > 0.5)).astype(np.float32),
               "hole": np.zeros(len(verts), dtype=np.float32),
               "age": np.where(rusted, 10.0 * (1 - density), -1.0).astype(np.float32)}
-    brdf = sim.brdf_parameters({k: layers[k] for k in ("magnetite", "hematite", "pit")})
-    return layers, brdf
+    look = sim.evaluate_look(verts, {"front": np.where(rusted, 0.02, -0.02), "thickness": 4e-4 * density,
+                                     "pit": layers["pit"]})
+    return layers, {"color": look["base_color"], "roughness": look["roughness"], "metallic": look["metallic"]}
 
 
 def write_attributes(mesh, layers, brdf):

@@ -17,9 +17,9 @@ import numpy as np  # noqa: E402
 
 IRON_DENSITY = 7.87e6  # g/m^3, as in corrode.sim.atmospheric
 LAYERS = ("rust_loss", "rust_hole", "rust_magnetite", "rust_hematite", "rust_goethite",
-          "rust_lepidocrocite", "rust_maghemite", "rust_porosity", "rust_roughness", "rust_age")
+          "rust_lepidocrocite", "rust_maghemite", "rust_age", "rust_thickness", "rust_front", "rust_roughness")
 SHARES = ("rust_hole", "rust_magnetite", "rust_hematite", "rust_goethite", "rust_lepidocrocite",
-          "rust_maghemite", "rust_porosity")
+          "rust_maghemite", "rust_roughness")
 RESOLUTION = 64
 
 
@@ -247,14 +247,14 @@ def test_one_undo_step():
     bpy.ops.ed.undo_push(message="before corrode")
     ct.make_active(obj)
     assert bpy.ops.corrode.simulate('EXEC_DEFAULT', True) == {'FINISHED'}
-    assert len(_rust_names(bpy.data.objects["Plate"].data)) == 12
+    assert len(_rust_names(bpy.data.objects["Plate"].data)) == 13
     bpy.ops.ed.undo()
     obj = bpy.data.objects["Plate"]
     assert _rust_names(obj.data) == [] and _report(obj) is None
     assert _map_images() == [], "one undo removes the maps too"
     assert obj.corrode.model == 'ATMOSPHERIC'
     bpy.ops.ed.redo()
-    assert len(_rust_names(bpy.data.objects["Plate"].data)) == 12
+    assert len(_rust_names(bpy.data.objects["Plate"].data)) == 13
 
 
 def test_painted_masks_and_uvs_reach_the_model():
@@ -324,7 +324,7 @@ def test_seawater_run_replaces_an_atmospheric_one():
     obj.corrode.iterations = 10
     assert _simulate(obj) == {'FINISHED'}
     names = _rust_names(obj.data)
-    for stale in ("rust_loss", "rust_hole", "rust_goethite", "rust_lepidocrocite", "rust_maghemite"):
+    for stale in ("rust_hole", "rust_goethite", "rust_lepidocrocite", "rust_maghemite"):
         assert stale not in names, names
     assert "rust_pit" in names and _map_images() == [] and _report(obj) is None
     assert obj.corrode.maps_loss is None
@@ -406,7 +406,7 @@ def test_batch_simulate_atmospheric():
     assert settings.atmospheric_years == 3.0 and math.isclose(settings.thickness, 0.001, rel_tol=1e-6)
     assert settings.start_points == 3 and settings.atmospheric_mode == 'PITTING'
     assert settings.resolution == 32 and [p.object.name for p in settings.partners] == ["Bolt"]
-    assert len(_rust_names(plate.data)) == 12
+    assert len(_rust_names(plate.data)) == 13
     assert all(bpy.data.images[_run_module().map_image_name("Plate", k)].packed_file is not None
                for k, _ in _run_module().MAP_IMAGES)
     report = _report(plate)

@@ -117,24 +117,24 @@ def test_baked_colour_loads_upright_where_the_rust_is():
     interior = _ring_agreement(obj, rusted)
     uv = _vertex_uvs(obj)
     material = bpy.data.materials["Corrode Rust Torus"]
-    image = next(n.image for n in _image_nodes(material) if n.image.filepath.endswith("_base_color.png"))
+    image = next(n.image for n in _image_nodes(material) if n.image.filepath.endswith("_metallic.png"))
     pixels = _pixels(image)
     h, w = pixels.shape[:2]
-    # Blender's row 0 is the image's bottom, at v near 0: a flipped map puts rust elsewhere.
-    colors = ct.submodule("blender.mesh_io").read_point_colors(obj.data, "rust_color")[:, :3]
+    # Blender's row 0 is the image's bottom, at v near 0: a flipped map puts rust elsewhere. Rust
+    # hides the metal (metallic near 0), bare steel is metal (1).
     inside = interior & np.isfinite(uv).all(axis=1)
     assert (rusted & inside).sum() > 10 and (~rusted & inside).sum() > 10
 
     def mismatch(v):
         xy = np.clip((np.stack([uv[:, 0], v], axis=1) * [w, h]).astype(int), 0, [w - 1, h - 1])
-        rgb = pixels[xy[:, 1], xy[:, 0], :3]
-        return float(np.median(np.abs(rgb[inside] - colors[inside])))
+        metal = pixels[xy[:, 1], xy[:, 0], 0] > 0.5
+        return float((metal[inside] == rusted[inside]).mean())
 
-    # Where a vertex and its ring agree, the baked texel shows the vertex's colour; read upside
-    # down, the same texels show other colours.
+    # Where a vertex and its ring agree, the baked texel is rust or steel as the vertex is; read
+    # upside down, many are not.
     upright, flipped = mismatch(uv[:, 1]), mismatch(1.0 - uv[:, 1])
-    assert upright < 0.01, upright
-    assert flipped > 5 * upright + 0.01, (upright, flipped)
+    assert upright < 0.02, upright
+    assert flipped > 5 * upright + 0.05, (upright, flipped)
 
 
 def test_baking_a_second_object_keeps_the_first_material_whole():

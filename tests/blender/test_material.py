@@ -1,9 +1,10 @@
 """The Corrode Rust materials (addon/corrode/materials/rust.py, shaders/rust_*.json): the groups
 and materials build without duplicates, an Attribute node of type OBJECT reads the object custom
-properties the runs set, and small deterministic Cycles renders (orthographic camera looking down,
-so every pixel is a known point) show rust only where it is, clean iron at Time = 0, the final
-state at Time = End, holes see-through, and the baked variant on hand-made map files loading
-upright and agreeing with the attribute variant."""
+properties the runs set (numbers and colours), and small deterministic Cycles renders
+(orthographic camera looking down, so every pixel is a known point) show rust only where it is,
+clean steel at Time = 0, the final state at Time = End, holes see-through, and the baked variant
+loading upright, agreeing with the attribute variant on the maps the native baker makes of the
+same rust, and cutting holes where its opacity map says."""
 
 import math
 import os
@@ -118,19 +119,31 @@ def _diff(a, b):
 
 # --- hand-made rust ---------------------------------------------------------------------------
 
-def _paint(obj, rusted, age, hole=None, rgb=RUST_RGB, roughness=0.75, metallic=0.0, end=10.0,
-           counts_back=False):
-    """Write the attributes a run would: rust colour/roughness/metallic where `rusted`, bare iron
-    (as layers_to_brdf gives it) elsewhere; age -1 where clean; the object properties."""
+def _front(xyz, rusted, cap=0.02):
+    """Signed distance (m) to the boundary between rusted and clean vertices, > 0 on rust, as a
+    run gives rust_front (here: to the nearest vertex of the other kind, less half a grid step)."""
+    rusted = np.asarray(rusted, dtype=bool)
+    if rusted.all() or not rusted.any():
+        return np.where(rusted, cap, -cap).astype(np.float32)
+    d = np.linalg.norm(xyz[:, None, :] - xyz[None, :, :], axis=2)
+    other = np.where(rusted[:, None] != rusted[None, :], d, np.inf).min(axis=1)
+    step = np.sort(d, axis=1)[:, 1].min()
+    return np.where(rusted, 1, -1) * np.clip(other - step / 2, 0, cap).astype(np.float32)
+
+
+def _paint(obj, rusted, age, hole=None, rgb=RUST_RGB, end=10.0, counts_back=False):
+    """Write the attributes a run would: the rust's colour, 0.3 mm of layer over 0.1 mm lost, its
+    front, its age where `rusted` (fresh rust's colour and age -1 elsewhere); the object properties."""
     rust = _rust()
     mesh_io = ct.submodule("blender.mesh_io")
     n = len(obj.data.vertices)
     rusted = np.asarray(rusted, dtype=bool)
-    color = np.tile(np.array(rust.IRON_COLOR, dtype=np.float32), (n, 1))
+    color = np.tile(np.array((0.4246, 0.14, 0.0312), dtype=np.float32), (n, 1))
     color[rusted] = rgb
     values = {
-        "rust_roughness": np.where(rusted, roughness, rust.IRON_ROUGHNESS).astype(np.float32),
-        "rust_metallic": np.where(rusted, metallic, rust.IRON_METALLIC).astype(np.float32),
+        "rust_front": _front(_positions(obj), rusted),
+        "rust_thickness": np.where(rusted, 3e-4, 0.0).astype(np.float32),
+        "rust_loss": np.where(rusted, 1e-4, 0.0).astype(np.float32),
         "rust_age": np.where(rusted, age, -1.0).astype(np.float32),
     }
     if hole is not None:
@@ -157,16 +170,18 @@ def test_groups_and_material_build_once():
         material = rust.show(obj)
     assert [m.name for m in bpy.data.materials] == ["Corrode Rust"], [m.name for m in bpy.data.materials]
     groups = sorted(g.name for g in bpy.data.node_groups)
-    assert groups == ["Corrode Rust Boundary", "Corrode Rust Surface", "Corrode Rust Time"], groups
+    assert groups == ["Corrode Rust Look", "Corrode Rust Surface", "Corrode Rust Time"], groups
     nodes = material.node_tree.nodes
-    for name in (rust.BOUNDARY_NODE, rust.TIME_NODE, rust.GROUP_NODE, rust.OUTPUT_NODE):
+    for name in (rust.LOOK_NODE, rust.TIME_NODE, rust.GROUP_NODE, rust.OUTPUT_NODE):
         assert name in nodes, (name, nodes.keys())
     for node in nodes:
         if node.bl_idname == "ShaderNodeGroup":
             assert node.node_tree is not None and not [s for s in node.inputs if s.name == ""], node.name
     # Every group input the material should feed is linked; Time stays free to keyframe.
-    linked = {s.name for s in nodes[rust.BOUNDARY_NODE].inputs if s.is_linked}
-    assert {"Color", "Coverage", "Roughness", "Metallic", "Hole", "Noise Scale"} <= linked, linked
+    linked = {s.name for s in nodes[rust.LOOK_NODE].inputs if s.is_linked}
+    assert {"Position", "Rust Color", "Front", "Thickness", "Loss", "Through", "Pit", "Crack", "Blister", "Deposit",
+            "Onset", "End", "Growth Exponent", "Steel Color", "Steel Roughness", "Relief", "Feature Scale",
+            "Tone"} <= linked, linked
     assert not rust.time_socket(material).is_linked
     output = nodes[rust.OUTPUT_NODE]
     assert output.inputs["Surface"].is_linked and output.inputs["Displacement"].is_linked
@@ -197,24 +212,15 @@ def test_run_writes_coverage_alpha_and_object_properties():
     assert np.array_equal(rgba[:, 3], (age >= 0).astype(np.float32))
     assert 0 < rgba[:, 3].mean() < 1
     assert obj["corrode_time_end"] == 25 and obj["corrode_age_counts_back"] == 0
-    co = np.array([tuple(v.co) for v in obj.data.vertices])
-    bake = ct.submodule("sim.bake")
-    expected = bake.NOISE_SCALE_PER_DIAGONAL / np.linalg.norm(np.ptp(co, axis=0))
-    assert math.isclose(obj["corrode_noise_scale"], expected, rel_tol=1e-5), (obj["corrode_noise_scale"], expected)
-    # The material's boundary inputs are the baker's defaults.
-    boundary = _rust().show(obj).node_tree.nodes["Corrode Rust Boundary"]
-    for key, name in (("edge_noise", "Edge Noise"), ("edge_band", "Band Width"), ("edge_bump", "Edge Height"),
-                      ("scale_bump", "Scale Height"), ("pit_depth", "Pit Depth"), ("noise_detail", "Noise Detail")):
-        assert math.isclose(boundary.inputs[name].default_value, bake.BOUNDARY_DETAIL_DEFAULTS[key], rel_tol=1e-5), key
-    assert math.isclose(boundary.inputs["Scale Noise Ratio"].default_value, bake.SCALE_BUMP_SCALE_FACTOR)
-    assert boundary.inputs["Noise Scale"].is_linked
-    # Clean vertices carry bare iron's values, which the material unmixes with (even where the
-    # run left a trace of oxide on a vertex that never rusted).
-    rust = _rust()
-    clean = age < 0
-    assert np.allclose(rgba[clean, :3], rust.IRON_COLOR, atol=1e-5)
-    assert np.allclose(ct.values(obj.data, "rust_roughness")[clean], rust.IRON_ROUGHNESS, atol=1e-5)
-    assert np.allclose(ct.values(obj.data, "rust_metallic")[clean], rust.IRON_METALLIC, atol=1e-5)
+    assert obj["corrode_metres_per_unit"] == 1.0 and obj["corrode_growth_exponent"] == 1.0
+    assert obj["corrode_steel"] == "weathered" and obj["corrode_look_relief"] == 1.0
+    assert len(obj["corrode_steel_color"]) == 3
+    # The look's state: the front is positive on rust, negative on clean metal; rust has a layer.
+    front, thickness = ct.values(obj.data, "rust_front"), ct.values(obj.data, "rust_thickness")
+    rusted = age >= 0
+    assert (front[rusted] > 0).all() and (front[~rusted] < 0).all()
+    assert (thickness[rusted] > 0).all() and (thickness[~rusted] == 0).all()
+    assert (rgba[rusted, 0] > rgba[rusted, 2]).all()  # the rust's own colour: red-brown
     # A rerun replaces the properties.
     obj.corrode.iterations = 12
     assert bpy.ops.corrode.simulate('EXEC_DEFAULT') == {'FINISHED'}
@@ -240,6 +246,14 @@ def test_object_attribute_reads_a_custom_property():
     bpy.context.scene.world.node_tree.nodes["Background"].inputs["Strength"].default_value = 0.0
     pixels = _render("object_attribute")
     assert np.allclose(pixels[8:-8, 8:-8], 0.25, atol=0.01), (pixels.min(), pixels.max())
+    # A three-number property reads as a colour (the steel's colour the material takes).
+    obj["corrode_test_color"] = [0.1, 0.2, 0.3]
+    attribute.attribute_name = "corrode_test_color"
+    tree.links.new(attribute.outputs["Color"], emission.inputs["Color"])
+    emission.inputs["Strength"].default_value = 1.0
+    tree.links.remove(emission.inputs["Strength"].links[0])
+    pixels = _render("object_attribute_color")
+    assert np.allclose(pixels[8:-8, 8:-8], (0.1, 0.2, 0.3), atol=0.01), pixels[8:-8, 8:-8].mean((0, 1))
 
 
 def _painted_plate(**paint):
@@ -282,32 +296,12 @@ def test_rust_renders_where_it_is_and_time_sweeps_it():
     assert (final[inside, 0] - final[inside, 2]).mean() > 0.05, final[inside].mean(0)
     assert _diff(at_zero, clean).max() < 1e-3, _diff(at_zero, clean).max()
     assert _diff(at_end, final).max() < 1e-3, _diff(at_end, final).max()
-    # At 5 the young rust (age 2, y > 0) is there, the late one (age 8, y < 0) not yet.
+    # At 5 the rust that formed at 2 (y > 0) is there, younger and thinner than at the end; the
+    # rust that formed at 8 (y < 0) is not there yet.
     early, late = inside & (y > 0.2), (x < -0.3) & (y < -0.2) & (y > -0.3)
-    assert _diff(halfway, final)[early].max() < 1e-3
+    assert _diff(halfway, clean)[early].mean() > 0.05
+    assert _diff(halfway, final)[early].mean() > 0.005
     assert _diff(halfway, clean)[late].max() < 1e-3
-
-
-def test_rust_keeps_its_colour_up_to_its_edge():
-    """On a coarse grid the coverage falls from 1 to 0 over half a metre: where it is 0.6..0.9 the
-    unmixed colour is the rust's own, not a blend with the iron around it."""
-    rust = _rust()
-    obj = _grid(cuts=4)
-    xyz = _positions(obj)
-    _paint(obj, xyz[:, 0] < -0.25, 3.0)  # rusted vertices at x <= -0.5; clean at x = 0
-    _scene()
-    material = rust.show(obj)
-    boundary = material.node_tree.nodes[rust.BOUNDARY_NODE]
-    for name in ("Edge Noise", "Edge Height", "Scale Height"):
-        boundary.inputs[name].default_value = 0.0
-    pixels = _render("unmix")
-    x, y = _pixel_xy()
-    middle = np.abs(y) < 0.4
-    deep, near_edge = middle & (x < -0.6), middle & (x > -0.45) & (x < -0.33)
-    assert near_edge.sum() > 20
-    gap = np.abs(pixels[near_edge].mean(0) - pixels[deep].mean(0)).max()  # a blend with iron: > 0.05
-    assert gap < 0.015, (pixels[near_edge].mean(0), pixels[deep].mean(0))
-    assert np.percentile(np.abs(pixels[near_edge] - pixels[deep].mean(0)).max(axis=-1), 90) < 0.04
 
 
 def test_time_counts_back_for_the_atmospheric_age():
@@ -323,8 +317,8 @@ def test_time_counts_back_for_the_atmospheric_age():
     x, y, inside, outside = _regions()
     # Age counts back from End = 10: the age-8 rust (y < 0) began at 2, the age-2 rust at 8.
     began_early, began_late = (x < -0.3) & (y < -0.2) & (y > -0.3), inside & (y > 0.2)
-    assert _diff(halfway, final)[began_early].max() < 1e-3
-    assert _diff(halfway, final)[began_late].mean() > 0.1
+    assert _diff(halfway, at_zero)[began_early].mean() > 0.05
+    assert _diff(halfway, at_zero)[began_late].max() < 1e-3
     assert _diff(at_zero, final)[inside].mean() > 0.1
 
 
@@ -370,12 +364,10 @@ def test_seawater_run_renders_rust_only_where_rusted():
     mesh_io = ct.submodule("blender.mesh_io")
     n = len(obj.data.vertices)
     mesh_io.write_point_attributes(obj.data, {
-        "rust_age": np.full(n, -1.0, np.float32),
-        "rust_roughness": np.full(n, rust.IRON_ROUGHNESS, np.float32),
-        "rust_metallic": np.full(n, rust.IRON_METALLIC, np.float32),
+        "rust_age": np.full(n, -1.0, np.float32), "rust_front": np.full(n, -0.02, np.float32),
+        "rust_thickness": np.zeros(n, np.float32), "rust_loss": np.zeros(n, np.float32),
         "rust_blister": np.zeros(n, np.float32), "rust_pit": np.zeros(n, np.float32),
-        "rust_crack": np.zeros(n, np.float32)})
-    rust.write_color(obj.data, np.tile(np.array(rust.IRON_COLOR, np.float32), (n, 1)), np.full(n, -1.0))
+        "rust_crack": np.zeros(n, np.float32), "rust_deposit": np.zeros(n, np.float32)})
     clean = _render("torus_clean")
     # Which pixels see rust: the top surface point of every pixel, and its nearest vertices.
     x, y = _pixel_xy(1.3)
@@ -435,17 +427,19 @@ def _srgb(linear):
     return np.where(linear <= 0.0031308, 12.92 * linear, 1.055 * np.power(linear, 1 / 2.4) - 0.055)
 
 
+STEEL_RGB, STEEL_ROUGHNESS = (0.36, 0.355, 0.35), 0.5
+
+
 def _maps(folder, rust_rgb=RUST_RGB, hole_left=False):
     """Hand-made maps of the painted plate: rust where u < 0.5 and v > 0.245 (x < 0, y > -0.51)."""
-    rust = _rust()
     os.makedirs(folder, exist_ok=True)
     res = 64
     v, u = np.meshgrid((np.arange(res) + 0.5) / res, (np.arange(res) + 0.5) / res, indexing="ij")  # row 0: v low
     rusted = (u < 0.5) & (v > 0.245)
     young = v > 0.5
-    color = np.where(rusted[..., None], rust_rgb, rust.IRON_COLOR)
-    roughness = np.where(rusted, 0.75, rust.IRON_ROUGHNESS)
-    metallic = np.where(rusted, 0.0, rust.IRON_METALLIC)
+    color = np.where(rusted[..., None], rust_rgb, STEEL_RGB)
+    roughness = np.where(rusted, 0.85, STEEL_ROUGHNESS)
+    metallic = np.where(rusted, 0.0, 1.0)
     age = np.where(rusted, np.where(young, 2.0, 8.0), -1.0)
     opacity = np.where(rusted & (u < 0.3) & hole_left, 0.0, 1.0)
     normal = np.broadcast_to((0.5, 0.5, 1.0), (res, res, 3))
@@ -460,49 +454,56 @@ def _maps(folder, rust_rgb=RUST_RGB, hole_left=False):
 
 
 def test_baked_variant_loads_upright_and_matches_the_attributes():
+    """The maps the native baker makes of the painted plate, on the baked material, render as the
+    attribute material does: the same look, evaluated by the baker and by Blender's nodes."""
     rust = _rust()
     obj, rusted = _painted_plate()
     _scene()
     material = rust.show(obj)
-    boundary = material.node_tree.nodes[rust.BOUNDARY_NODE]
-    for name in ("Edge Height", "Scale Height"):  # the hand-made maps carry no bumps
-        boundary.inputs[name].default_value = 0.0
     attribute_final = _render("attr_final")
     _time(material, 5.0)
-    attribute_half = _render("attr_time_5")
+    at_five = _render("attr_time_5")
+    _time(material, 1.0e6)
     folder = os.path.join(ct.outdir(), "material_maps")
-    maps = _maps(folder)
+    ct.make_active(obj)
     for _ in range(2):
-        baked = rust.show_baked(obj, maps)
+        assert bpy.ops.corrode.bake(directory=folder, resolution=1024) == {'FINISHED'}
+    baked = obj.material_slots[0].material
     assert baked.name == "Corrode Rust Plate"
     assert [m.name for m in bpy.data.materials].count("Corrode Rust Plate") == 1
-    assert len([i for i in bpy.data.images if i.filepath]) == len(maps), [i.name for i in bpy.data.images]
     nodes = baked.node_tree.nodes
-    assert nodes["Corrode base_color"].image.colorspace_settings.name == "sRGB"
     for kind in ("roughness", "metallic", "normal", "opacity", "age"):
         assert nodes[f"Corrode {kind}"].image.colorspace_settings.name == "Non-Color", kind
     assert nodes["Corrode Normal Map"].space == 'TANGENT' and nodes["Corrode Normal Map"].uv_map == "UVMap"
     assert all(s.material == baked and s.link == 'OBJECT' for s in obj.material_slots)
     baked_final = _render("baked_final")
-    _time(baked, 5.0)
-    baked_half = _render("baked_time_5")
     x, y, inside, outside = _regions()
     away = (inside | outside) & (np.abs(x) < 0.95) & (np.abs(y) < 0.95)  # not the plate's own edge
-    assert _diff(baked_final, attribute_final)[away].max() < 0.03, _diff(baked_final, attribute_final)[away].max()
-    # (the texel-sharp age step at y = 0 against the attributes' interpolated mean age: not there)
-    away_half = away & (np.abs(y) > 0.2)
-    assert _diff(baked_half, attribute_half)[away_half].max() < 0.03, _diff(baked_half, attribute_half)[away_half].max()
+    d = _diff(baked_final, attribute_final)[away]
+    # A pixel sees 16 samples of millimetre detail: the two agree on average and pixel by pixel
+    # within the samples' spread (the normal map against the bump of the same height).
+    assert abs(baked_final[inside].mean() - attribute_final[inside].mean()) < 0.01, \
+        (baked_final[inside].mean(0), attribute_final[inside].mean(0))
+    assert np.percentile(d, 90) < 0.03, np.percentile(d, 90)
     # Upright: the rust region's bottom edge is at y = -0.51 (a flipped map would put it at +0.51).
     band = (x < -0.3) & (y > -0.45) & (y < 0.4)
-    assert (baked_final[band, 0] - baked_final[band, 2]).min() > 0.05
-    # A re-bake replaces the pixels of the loaded images, no new images.
-    os.remove(maps["base_color"])
-    maps = _maps(folder, rust_rgb=(0.05, 0.05, 0.3))
-    rust.show_baked(obj, maps)
-    assert len([i for i in bpy.data.images if i.filepath]) == len(maps)
-    _time(baked, 1.0e6)
+    assert (baked_final[band, 0] - baked_final[band, 2]).mean() > 0.02
+    assert (np.abs(baked_final[outside, 0] - baked_final[outside, 2]) < 0.03).mean() > 0.95
+    # Time on the baked maps: the rust that formed at 8 (y < 0) is not there at 5; the steel shows
+    # (plain steel of the object's condition, without the grain the look draws on it).
+    rust.time_socket(baked).default_value = 5.0
+    baked_five = _render("baked_time_5")
+    late = (x < -0.3) & (y < -0.2) & (y > -0.3)
+    assert _diff(baked_five, at_five)[late].mean() < 0.015, _diff(baked_five, at_five)[late].mean()
+    assert _diff(baked_five, baked_final)[late].mean() > 0.05
+    rust.time_socket(baked).default_value = 1.0e6
+    # A re-bake after another run replaces the pixels of the loaded images, no new images.
+    images = len([i for i in bpy.data.images if i.filepath])
+    _paint(obj, rusted, 3.0, rgb=(0.02, 0.02, 0.2))
+    assert bpy.ops.corrode.bake(directory=folder, resolution=1024) == {'FINISHED'}
+    assert len([i for i in bpy.data.images if i.filepath]) == images
     rebaked = _render("rebaked")
-    assert (rebaked[inside, 2] - rebaked[inside, 0]).mean() > 0.03, rebaked[inside].mean(0)
+    assert (rebaked[inside, 2] - rebaked[inside, 0]).mean() > 0.01, rebaked[inside].mean(0)
     rust.hide(obj)
     assert len(obj.data.materials) == 0
 

@@ -15,7 +15,8 @@ import bpy  # noqa: E402
 import numpy as np  # noqa: E402
 
 LAYERS = ("rust_magnetite", "rust_hematite", "rust_deposit", "rust_pit", "rust_crack")
-FLOATS = LAYERS + ("rust_blister", "rust_age", "rust_roughness", "rust_metallic", "rust_porosity")
+FLOATS = LAYERS + ("rust_blister", "rust_age", "rust_roughness", "rust_metallic", "rust_loss", "rust_thickness",
+                   "rust_front")
 KEY = "Corrode Blisters"
 
 
@@ -64,7 +65,7 @@ def test_writes_every_attribute_in_range():
     for name in FLOATS:
         v = ct.values(mesh, name)
         assert np.isfinite(v).all(), name
-    for name in LAYERS + ("rust_roughness", "rust_metallic", "rust_porosity"):
+    for name in LAYERS + ("rust_roughness", "rust_metallic"):
         v = ct.values(mesh, name)
         assert v.min() >= 0.0 and v.max() <= 1.0 + 1e-6, (name, v.min(), v.max())
     oxide = np.maximum(ct.values(mesh, "rust_magnetite"), ct.values(mesh, "rust_hematite"))
@@ -129,7 +130,7 @@ def test_one_undo_step():
     bpy.ops.ed.undo_push(message="before corrode")
     ct.make_active(obj)
     assert bpy.ops.corrode.simulate('EXEC_DEFAULT', True) == {'FINISHED'}
-    assert len(_seawater_attributes(bpy.data.objects[name].data)) == 11
+    assert len(_seawater_attributes(bpy.data.objects[name].data)) == 13
     bpy.ops.ed.undo()
     obj = bpy.data.objects[name]
     assert _seawater_attributes(obj.data) == [], "one undo must remove every attribute of the run"
@@ -138,7 +139,7 @@ def test_one_undo_step():
     assert len(obj.corrode.currents) == 2
     bpy.ops.ed.redo()
     obj = bpy.data.objects[name]
-    assert len(_seawater_attributes(obj.data)) == 11 and KEY in _key_names(obj)
+    assert len(_seawater_attributes(obj.data)) == 13 and KEY in _key_names(obj)
 
 
 def test_cancel_writes_nothing():
@@ -211,12 +212,12 @@ def test_rerun_replaces():
         ct.submodule("materials.rust").show(obj)
     names = [a.name for a in obj.data.attributes]
     assert len(names) == len(set(names)) and not [n for n in names if n.startswith("rust_") and "." in n]
-    assert len(_seawater_attributes(obj.data)) == 11
+    assert len(_seawater_attributes(obj.data)) == 13
     assert _key_names(obj) == ["Basis", KEY], _key_names(obj)
     assert _history_images() == ["Corrode History Torus"], _history_images()
     assert [m.name for m in bpy.data.materials] == ["Corrode Rust"]
     assert sorted(g.name for g in bpy.data.node_groups) == [
-        "Corrode Rust Boundary", "Corrode Rust Surface", "Corrode Rust Time"]
+        "Corrode Rust Look", "Corrode Rust Surface", "Corrode Rust Time"]
     # The rerun starts from the bare shape, not from the raised blisters of the run before.
     obj.corrode.seed = 3
     first = ct.values(obj.data, "rust_magnetite").copy()
@@ -395,7 +396,7 @@ def test_rust_material_builds():
     assert all(s.link == 'OBJECT' and s.material == material for s in obj.material_slots)
     nodes = material.node_tree.nodes
     names = {n.attribute_name for n in nodes if n.bl_idname == "ShaderNodeAttribute"}
-    assert {"rust_color", "rust_roughness", "rust_metallic", "rust_age"} <= names, names
+    assert {"rust_color", "rust_front", "rust_thickness", "rust_loss", "rust_age"} <= names, names
     group = bpy.data.node_groups["Corrode Rust Surface"]
     linked = {l.to_socket.name for l in group.links if l.to_node.bl_idname == "ShaderNodeBsdfPrincipled"}
     assert {"Base Color", "Roughness", "Metallic", "Normal", "Alpha"} <= linked, linked

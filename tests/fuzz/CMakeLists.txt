@@ -36,6 +36,7 @@ find_package(TBB REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ISAL REQUIRED IMPORTED_TARGET libisal)
+find_package(nlohmann_json 3 REQUIRED)  # the look's node graph (native/core/appearance/look_graph.cpp)
 
 # Everything is instrumented for coverage and checked by AddressSanitizer and UBSan; a UB report
 # stops the run like a crash does.
@@ -55,7 +56,15 @@ target_compile_options(corrode_fuzz_core PRIVATE -fsanitize=fuzzer-no-link)
 target_include_directories(corrode_fuzz_core PUBLIC ${CORRODE_NATIVE})
 target_compile_definitions(corrode_fuzz_core PRIVATE CORRODE_EMBREE_MAJOR=${CORRODE_EMBREE_MAJOR})
 target_link_libraries(corrode_fuzz_core PUBLIC TBB::tbb embree OpenEXR::OpenEXRCore Imath::Imath OpenMeshCore ZLIB::ZLIB
-                      PkgConfig::ISAL)
+                      PkgConfig::ISAL nlohmann_json::nlohmann_json)
+# The look's definition embedded as the main build embeds it (native/CMakeLists.txt).
+set(CORRODE_LOOK_EMBEDDED ${CMAKE_CURRENT_BINARY_DIR}/generated/rust_look_definition.inc)
+add_custom_command(OUTPUT ${CORRODE_LOOK_EMBEDDED}
+  COMMAND ${CMAKE_COMMAND} -DINPUT=${CORRODE_ROOT}/shaders/rust_look.json -DOUTPUT=${CORRODE_LOOK_EMBEDDED}
+    -P ${CORRODE_ROOT}/cmake/EmbedText.cmake
+  DEPENDS ${CORRODE_ROOT}/shaders/rust_look.json ${CORRODE_ROOT}/cmake/EmbedText.cmake)
+target_sources(corrode_fuzz_core PRIVATE ${CORRODE_LOOK_EMBEDDED})
+target_include_directories(corrode_fuzz_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
 # One executable per fuzz_<name>.cpp; its seed corpus is corpus/<name>/.
 file(GLOB CORRODE_FUZZ_TARGETS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.cpp)

@@ -101,9 +101,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     s.aeration.distance = in.flag() ? in.parameter(0, 0.2) : 0;
     s.aeration.jump = in.parameter(0, 1);
     s.aeration.rays = in.in_range(0, 4);
-    s.porosity = in.parameter(0, 1);
-    s.metal_roughness = in.parameter(0, 1);
-    s.roughness_factor = in.parameter(0.5, 10);
     s.seed = in.u64();
     Progress progress;
     check(mesh, s, simulate_atmospheric(mesh, uvs, partners, occluders, s, progress));

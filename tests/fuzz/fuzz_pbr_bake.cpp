@@ -16,9 +16,9 @@ namespace {
 using namespace corrode;
 using corrode::fuzz::ByteReader;
 
-constexpr const char* kVertexNames[] = {"magnetite", "hematite", "deposit", "pit", "crack", "blister", "loss", "age",
-                                        "hole", "goethite", ""};
-constexpr const char* kTexelNames[] = {"loss", "hole", "age", "coverage", "magnetite", "roughness", "x"};
+constexpr const char* kVertexNames[] = {"magnetite", "hematite", "deposit", "pit", "crack", "blister", "loss",
+                                        "age", "hole", "goethite", "", "front", "thickness", "color_r"};
+constexpr const char* kTexelNames[] = {"loss", "hole", "age", "coverage", "magnetite", "through", "x", "front"};
 
 const std::filesystem::path& scratch_folder() {
   static const std::filesystem::path folder = [] {
@@ -74,19 +74,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (in.flag()) tangents = read_values(in, m * 12, -1, 1);
     request.corner_normals = normals;
     request.corner_tangents = tangents;
-    request.detail.edge_noise = in.parameter(0, 1);
-    request.detail.noise_scale = in.flag() ? in.parameter(0, 100) : 0;
-    request.detail.noise_detail = in.parameter(0, 4);
-    request.detail.noise_roughness = in.parameter(0, 1);
-    request.detail.edge_band = in.parameter(0, 1);
-    request.detail.edge_bump = in.parameter(0, 1e-4);
-    request.detail.scale_bump = in.parameter(0, 1e-4);
-    request.detail.scale_bump_scale = in.flag() ? in.parameter(0, 400) : 0;
-    request.detail.pit_depth = in.parameter(0, 1e-3);
-    request.appearance.metal_roughness = in.parameter(0, 1);
-    request.appearance.rust_roughness_factor = in.parameter(0, 5);
-    request.appearance.rust_porosity = in.parameter(0, 1);
-    request.appearance.optical_density = in.parameter(0, 8);
+    request.look.steel = static_cast<SteelCondition>(in.u8() % 3);
+    request.look.relief = in.parameter(-0.5, 4.5);          // out of range at the ends: refused
+    request.look.feature_scale = in.parameter(0.0, 21.0);
+    request.look.tone = in.parameter(-1.2, 1.2);
+    request.look.growth_exponent = in.parameter(0, 2);
+    request.look.metres_per_unit = in.flag() ? in.parameter(1e-3, 100) : 1.0;
     request.directory = scratch_folder().string();
     request.name = in.flag() ? "bake" : (in.flag() ? "../escape" : "");
     const std::uint8_t outputs = in.u8();

@@ -178,7 +178,7 @@ def atmospheric_inputs():
         b.u8(0)  # no grease
         b.parameter(50, 0, 100).parameter(3, 0, 12).flag(False).parameter(20, 0.5, 40)
         b.flag(True).flag(False).parameter(0.25, 0, 1).in_range(2, 0, 4)
-        b.parameter(0.8, 0, 1).parameter(0.25, 0, 1).parameter(3, 0.5, 10).u64(11)
+        b.u64(11)
         yield name, b.data
 
 
@@ -199,8 +199,8 @@ def layer_bake_inputs():
 
 
 PBR_VERTEX_NAMES = ["magnetite", "hematite", "deposit", "pit", "crack", "blister", "loss", "age", "hole",
-                    "goethite", ""]
-PBR_TEXEL_NAMES = ["loss", "hole", "age", "coverage", "magnetite", "roughness", "x"]
+                    "goethite", "", "front", "thickness", "color_r"]
+PBR_TEXEL_NAMES = ["loss", "hole", "age", "coverage", "magnetite", "through", "x", "front"]
 
 
 def pbr_bake_inputs():
@@ -229,9 +229,9 @@ def pbr_bake_inputs():
             for _ in range(m * 3):
                 b.parameter(0, -1, 1).parameter(0, -1, 1).parameter(1, -1, 1)
         b.flag(False)
-        b.parameter(0.5, 0, 1).flag(False).parameter(3, 0, 4).parameter(0.55, 0, 1).parameter(0.15, 0, 1)
-        b.parameter(20e-6, 0, 1e-4).parameter(10e-6, 0, 1e-4).flag(False).parameter(0.2e-3, 0, 1e-3)
-        b.parameter(0.25, 0, 1).parameter(3, 0, 5).parameter(0.8, 0, 1).parameter(4, 0, 8)
+        # The look: steel, relief, feature scale, tone, growth exponent, metres per unit.
+        b.u8(0).parameter(1.0, -0.5, 4.5).parameter(1.0, 0.0, 21.0).parameter(0.0, -1.2, 1.2).parameter(0.5, 0, 2)
+        b.flag(False)
         b.flag(True).u8(outputs).in_range(1, -1, 9).in_range(1, -1, 9)
         yield name, b.data
 

@@ -112,9 +112,14 @@ def test_outputs_have_the_documented_shapes_names_and_ranges(uniform_run):
     n = len(PLANE[0])
     for name in sim.atmospheric.VERTEX_LAYERS:
         values = uniform_run[name]
-        assert values.shape == (n,) and values.dtype == np.float32, name
+        assert values.shape == ((n, 3) if name == "color" else (n,)) and values.dtype == np.float32, name
     maps = uniform_run["maps"]
-    assert set(maps) == set(sim.atmospheric.VERTEX_LAYERS) | {"coverage"}
+    assert set(maps) == set(sim.atmospheric.VERTEX_LAYERS) - {"color", "thickness"} | {"through", "coverage"}
+    # The look's state: rust stands thicker than the steel it ate; the front is positive on rust.
+    rusted_vertices = uniform_run["age"] >= 0
+    assert (uniform_run["thickness"][rusted_vertices] > 2 * uniform_run["loss"][rusted_vertices]).all()
+    assert (uniform_run["front"][rusted_vertices] > 0).all() and (uniform_run["front"][~rusted_vertices] < 0).all()
+    np.testing.assert_allclose(maps["through"], maps["loss"] / 0.05, atol=1e-6)
     for name, image in maps.items():
         assert image.shape == (128, 128) and image.dtype == np.float32, name
     rusted = maps["loss"] > 0
@@ -123,10 +128,7 @@ def test_outputs_have_the_documented_shapes_names_and_ranges(uniform_run):
     assert (oxides[~rusted] == 0).all()
     assert (maps["age"][rusted] >= 0).all() and (maps["age"][rusted] <= 10 + 1e-6).all()
     assert (maps["age"][~rusted] == -1).all()
-    assert (maps["porosity"][rusted] > 0.5).all()
-    metal = maps["roughness"][surface(maps) & ~rusted]
-    if metal.size:
-        assert maps["roughness"][rusted].mean() > 2 * metal.mean()
+    assert (maps["front"][rusted] > 0).all() and (maps["front"][surface(maps) & ~rusted] < 0).all()
     report = uniform_run["report"]
     assert set(report) == {
         "target_mass_g", "lost_mass_g", "area_m2", "corroded_area_m2", "hole_area_m2", "galvanic_factor",

@@ -3,7 +3,7 @@ ValueError, never a crash and never a silent wrong result.
 
 Geometry cases run through the four functions that take a mesh (compute_fields,
 simulate_seawater, simulate_atmospheric, bake_maps); UV, mask and parameter cases through the
-functions that take them; layer cases through brdf_parameters. A case expecting a result checks
+functions that take them; layer cases through evaluate_look. A case expecting a result checks
 that every output is finite, has the documented shape and lies in its documented range.
 """
 
@@ -69,11 +69,11 @@ def run_atmospheric(vertices, triangles, uvs, **kwargs):
     n = len(vertices)
     thickness = options.get("thickness", 1.2e-3)
     for name in ("loss", "hole", "magnetite", "hematite", "goethite", "lepidocrocite", "maghemite",
-                 "porosity", "roughness", "age"):
+                 "age", "thickness", "front"):
         assert r[name].shape == (n,) and finite(r[name]), name
+    assert r["color"].shape == (n, 3) and finite(r["color"]) and (r["color"] >= 0).all()
     assert ((r["loss"] >= 0) & (r["loss"] <= thickness * (1 + 1e-5))).all()
-    for name in ("hole", "magnetite", "hematite", "goethite", "lepidocrocite", "maghemite", "porosity",
-                 "roughness"):
+    for name in ("hole", "magnetite", "hematite", "goethite", "lepidocrocite", "maghemite"):
         assert ((r[name] >= -1e-6) & (r[name] <= 1 + 1e-6)).all(), name
     assert ((r["age"] >= -1) & (r["age"] <= options["years"] + 1e-6)).all()
     res = options["resolution"]
@@ -554,57 +554,37 @@ def test_thin_sheet_is_eaten_through_without_losing_mass():
     assert r["report"]["lost_mass_g"] <= r["report"]["target_mass_g"] * (1 + 1e-9)
 
 
-# --- brdf_parameters ----------------------------------------------------------------------------
-
-def brdf(layers, **kwargs):
-    out = sim.brdf_parameters(layers, **kwargs)
-    n = len(next(iter(layers.values())))
-    assert out["color"].shape == (n, 3) and finite(out["color"])
-    assert (out["color"] >= 0).all()
-    for name in ("roughness", "metallic", "porosity"):
-        assert out[name].shape == (n,) and finite(out[name]), name
-        assert ((out[name] >= 0) & (out[name] <= 1)).all(), name
-    return out
-
+# --- the look ---------------------------------------------------------------------------------------
 
 ONES = np.ones(N, np.float32)
-BRDF_CASES = {
-    "nan": ({"magnetite": np.r_[ONES[:-1], np.nan]}, {}, "non-finite"),
+POSITIONS = np.random.default_rng(3).uniform(-0.1, 0.1, (N, 3)).astype(np.float32)
+LOOK_CASES = {
+    "nan": ({"front": np.r_[ONES[:-1], np.nan]}, {}, "non-finite"),
     "inf": ({"pit": np.r_[ONES[:-1], -np.inf]}, {}, "non-finite"),
-    "int_dtype": ({"magnetite": np.ones(N, np.int32)}, {}, "1D float array"),
-    "object_dtype": ({"magnetite": ONES.astype(object)}, {}, "1D float array"),
-    "strings": ({"magnetite": np.array(["1"] * N)}, {}, "1D float array"),
-    "two_dimensional": ({"magnetite": ONES[:, None]}, {}, "1D float array"),
-    "lengths_differ": ({"magnetite": ONES, "hematite": ONES[:-1]}, {}, "expected 25"),
-    "unknown_layer": ({"rust_magnetite": ONES}, {}, "unknown layers"),
-    "empty_dict": ({}, {}, "non-empty dict"),
-    "not_a_dict": ([ONES], {}, "non-empty dict"),
-    "metal_roughness_nan": ({"magnetite": ONES}, dict(metal_roughness=float("nan")), "metal_roughness must be finite"),
-    "metal_roughness_above_one": ({"magnetite": ONES}, dict(metal_roughness=2), "metal_roughness must be <="),
-    "porosity_negative": ({"magnetite": ONES}, dict(rust_porosity=-0.1), "rust_porosity must be >="),
-    "optical_density_zero": ({"magnetite": ONES}, dict(optical_density=0), "optical_density must be >="),
-    "roughness_factor_huge": ({"magnetite": ONES}, dict(rust_roughness_factor=1e9), "rust_roughness_factor"),
-    "out_of_range_values_clamped": ({"magnetite": np.linspace(-10, 10, N), "pit": np.full(N, 1e30)}, {}, "ok"),
-    "float64_ok": ({"hematite": np.linspace(0, 1, N)}, {}, "ok"),
-    "float16_ok": ({"deposit": np.linspace(0, 1, N).astype(np.float16)}, {}, "ok"),
-    "one_vertex": ({"crack": np.ones(1, np.float32)}, {}, "ok"),
-    "no_vertices": ({"crack": np.zeros(0, np.float32)}, {}, "ok"),
-    "every_layer": ({name: ONES for name in sim.LAYER_NAMES}, {}, "ok"),
+    "wrong_length": ({"thickness": ONES[:-1]}, {}, "values"),
+    "colour_not_rgb": ({"color": np.ones((N, 2), np.float32)}, {}, "values"),
+    "unknown_layer": ({"rust_magnetite": ONES}, {}, "unknown layer"),
+    "unknown_setting": ({}, dict(look={"shine": 1}), "unknown keys"),
+    "relief_negative": ({}, dict(look={"relief": -1}), "relief"),
+    "tone_beyond_one": ({}, dict(look={"tone": 2}), "tone"),
+    "feature_scale_zero": ({}, dict(look={"feature_scale": 0}), "feature_scale"),
+    "steel_unknown": ({}, dict(look={"steel": "chrome"}), "steel"),
+    "look_not_a_dict": ({}, dict(look="rusty"), "dict"),
+    "numbers_for_all": ({"front": 0.01, "thickness": 1e-4, "color": (0.1, 0.05, 0.02)}, {}, "ok"),
+    "float64_ok": ({"front": np.linspace(-0.02, 0.02, N)}, {}, "ok"),
+    "every_layer": ({name: ONES * 1e-3 for name in ("front", "thickness", "loss", "hole", "pit", "crack", "blister",
+                                                    "deposit", "onset")}, {}, "ok"),
 }
 
 
-@pytest.mark.parametrize("case", list(BRDF_CASES))
-def test_brdf_parameters(case):
-    layers, kwargs, want = BRDF_CASES[case]
+@pytest.mark.parametrize("case", list(LOOK_CASES))
+def test_evaluate_look(case):
+    state, kwargs, want = LOOK_CASES[case]
     if want == "ok":
-        brdf(layers, **kwargs)
+        out = sim.evaluate_look(POSITIONS, state, **kwargs)
+        assert out["base_color"].shape == (N, 3) and finite(out["base_color"])
+        for name in ("roughness", "metallic", "alpha", "rust"):
+            assert ((out[name] >= 0) & (out[name] <= 1)).all(), name
     else:
         with pytest.raises(ValueError, match=want):
-            brdf(layers, **kwargs)
-
-
-def test_out_of_range_layers_read_as_their_clamp():
-    clamped = brdf({"magnetite": np.clip(np.linspace(-10, 10, N), 0, 1)})
-    raw = brdf({"magnetite": np.linspace(-10, 10, N)})
-    for name in ("color", "roughness", "metallic", "porosity"):
-        np.testing.assert_allclose(raw[name], clamped[name], atol=1e-6)
+            sim.evaluate_look(POSITIONS, state, **kwargs)

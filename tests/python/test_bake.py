@@ -20,7 +20,7 @@ pytestmark = pytest.mark.skipif(not (shutil.which("exrheader") and shutil.which(
                                 reason="needs exrheader (openexr) and oiiotool (openimageio-tools)")
 
 PBR_KINDS = ("base_color", "roughness", "metallic", "normal", "height", "opacity")
-FLAT = {"edge_noise": 0.0, "edge_bump": 0.0, "scale_bump": 0.0}  # no procedural detail
+FLAT = {"relief": 0.0}  # no relief but the layer's mean (docs/look.md)
 
 
 def plane_with_uvs(cells=8):
@@ -134,9 +134,10 @@ def test_rust_is_rust_coloured_rougher_and_less_metallic(tmp_path):
     metallic = dump(paths["metallic"])["Y"]
     # The island spans x in [0, 16); rust where x < 0 on the metal, u < 0.25: texels 0..7.
     rust, clean = (slice(2, 30), slice(1, 5)), (slice(2, 30), slice(11, 15))
-    red, blue = colour["R"], colour["B"]
-    assert (red[rust] > blue[rust] + 0.15).all(), (red[rust].min(), blue[rust].max())
-    assert np.abs(red[clean] - blue[clean]).max() < 0.05  # bare iron is grey
+    red, green, blue = colour["R"], colour["G"], colour["B"]
+    assert (red[rust] > blue[rust] + 0.05).all(), (red[rust] - blue[rust]).min()  # rust brown
+    assert (red[rust] > green[rust]).all() and (green[rust] > blue[rust]).all()
+    assert np.abs(red[clean] - blue[clean]).max() < 0.05  # bare steel is grey
     assert roughness[rust].min() > roughness[clean].max()
     assert metallic[rust].max() < metallic[clean].min()
 
@@ -148,16 +149,18 @@ def test_margin_texels_outside_the_islands_are_filled(tmp_path):
         assert (roughness[:, :16] > 0).all()
         assert (roughness[:, 16:19] > 0).all()   # three texels of padding
         assert (roughness[:, 19:] == 0).all()    # nothing beyond the margin
-        assert np.allclose(roughness[:, 16], roughness[:, 15], atol=1e-4)
+        # Padding repeats the island's border: within the range of its last columns.
+        border = roughness[:, 13:16]
+        assert (roughness[:, 16] >= border.min() - 1e-4).all() and (roughness[:, 16] <= border.max() + 1e-4).all()
 
 
 def test_maps_load_upright_a_top_half_layer_is_in_the_first_rows(tmp_path):
     vertices, triangles, uvs = plane_with_uvs()
     top = np.zeros((16, 16), dtype=np.float32)
     top[8:, :] = 1.0  # texel map rows 8.. are v > 0.5 (row 0 at the bottom)
-    layers = {"hematite": top, "age": np.where(top > 0, 2.0, -1.0).astype(np.float32)}
+    layers = {"hematite": top, "age": np.where(top > 0, 0.2, -1.0).astype(np.float32)}  # young: orange
     paths = sim.bake_maps(vertices, triangles, uvs, layers, resolution=32, margin=2, directory=str(tmp_path),
-                          name="upright", formats=("exr", "png"), detail=FLAT)
+                          name="upright", formats=("exr", "png"), look=FLAT)
     for kind in ("base_color", "base_color_exr"):
         colour = dump(paths[kind])
         redness = colour["R"] - colour["B"]
@@ -174,7 +177,7 @@ def test_height_ramp_along_u_tilts_normals_towards_minus_x_and_flat_height_is_st
     ramp = {"blister": (vertices[:, 0] + 0.5) * slope, "age": everywhere}
     expected_x = -slope / np.sqrt(1 + slope ** 2)
     flat = sim.bake_maps(vertices, triangles, uvs, {"loss": everywhere + 1e-4, "age": everywhere}, resolution=32,
-                         margin=2, directory=str(tmp_path), name="flat", formats=("exr", "png"), detail=FLAT)
+                         margin=2, directory=str(tmp_path), name="flat", formats=("exr", "png"), look=FLAT)
     normal = dump(flat["normal"])
     for channel, value in zip("RGB", (0.5, 0.5, 1.0)):
         assert np.allclose(normal[channel][:, :16], value, atol=1e-4), channel
@@ -183,7 +186,7 @@ def test_height_ramp_along_u_tilts_normals_towards_minus_x_and_flat_height_is_st
     tangents[..., 3] = 1
     for given in (None, tangents):
         paths = sim.bake_maps(vertices, triangles, uvs, ramp, resolution=32, margin=2, directory=str(tmp_path),
-                              name="ramp", formats=("exr",), detail=FLAT, corner_tangents=given)
+                              name="ramp", formats=("exr",), look=FLAT, corner_tangents=given)
         normal = dump(paths["normal"])
         inside = (slice(1, 31), slice(1, 15))
         assert np.allclose(normal["R"][inside], 0.5 + 0.5 * expected_x, atol=2e-3)
@@ -218,37 +221,35 @@ def test_texel_maps_at_another_resolution_are_resampled_and_give_opacity_and_hei
     layers = {"loss": loss, "hole": hole, "hematite": (loss > 0).astype(np.float32),
               "coverage": np.ones((8, 8), dtype=np.float32)}
     paths = sim.bake_maps(vertices, triangles, uvs, layers, resolution=32, margin=2, directory=str(tmp_path),
-                          name="maps", formats=("exr",), detail=FLAT)
+                          name="maps", formats=("exr",), look=FLAT)
     opacity = dump(paths["opacity_exr" if "opacity_exr" in paths else "opacity"])["Y"]
     assert (opacity[:, :4] == 0).all() and (opacity[:, 4:16] == 1).all()
     height = dump(paths["height"])["Y"]
-    assert np.isclose(height[10, 2], -2e-4) and height[10, 14] == 0
+    # The rust's top stands proud of the steel by the layer (hematite: 2.15 / 0.7 x the loss)
+    # less the metal lost.
+    assert np.isclose(height[10, 2], 2e-4 * (2.15 / 0.7 - 1), rtol=1e-3) and height[10, 14] == 0
     header = subprocess.run(["exrheader", paths["layers"]], check=True, capture_output=True, text=True).stdout
     assert "coverage" not in header and "loss, 32-bit" in header
 
 
-def test_boundary_detail_defaults_are_the_native_ones_and_resolve_against_the_mesh():
-    native = _native.boundary_detail_defaults()
-    for key, value in sim.BOUNDARY_DETAIL_DEFAULTS.items():
-        assert native[key] == (0.0 if value is None else value), key
-    vertices = np.array([[0, 0, 0], [3, 4, 0]], dtype=np.float32)  # diagonal 5 m
-    resolved = sim.boundary_detail({"edge_noise": 0.2}, vertices)
-    assert resolved["edge_noise"] == 0.2
-    assert resolved["noise_scale"] == pytest.approx(sim.bake.NOISE_SCALE_PER_DIAGONAL / 5)
-    assert resolved["scale_bump_scale"] == pytest.approx(sim.bake.SCALE_BUMP_SCALE_FACTOR * resolved["noise_scale"])
-    assert sim.boundary_detail({"noise_scale": 7.0})["scale_bump_scale"] == pytest.approx(28.0)
+def test_look_defaults_are_the_native_ones():
+    native = _native.look_defaults()
+    for key, value in sim.LOOK_DEFAULTS.items():
+        assert native[key] == value, key
+    assert native["metres_per_unit"] == 1.0
 
 
 def test_the_report_gives_the_settings_in_force_and_the_png_height_range(tmp_path):
     vertices, _, _ = plane_with_uvs()
     layers = half_rusted(vertices)
     layers["loss"] = np.where(vertices[:, 0] < -0.01, 1e-4, 0.0)
-    paths = bake(tmp_path, layers=layers, formats=("exr", "png"), detail={"noise_scale": 12.5})
+    paths = bake(tmp_path, layers=layers, formats=("exr", "png"), look={"steel": "mill_scale", "tone": 0.5},
+                 metres_per_unit=0.5)
     report = json.load(open(paths["report"]))
-    assert report["settings"]["detail"]["noise_scale"] == 12.5
-    assert report["settings"]["detail"]["scale_bump_scale"] == pytest.approx(50.0)
+    assert report["settings"]["look"] == {"steel": "mill_scale", "relief": 1.0, "feature_scale": 1.0, "tone": 0.5,
+                                          "growth_exponent": 0.5, "metres_per_unit": 0.5}
     lo, hi = report["height_range"]
-    assert lo < -5e-5 < hi
+    assert lo < hi and hi > 1e-4  # the rust stands proud of the steel
     exr = dump(paths["height_exr"])["Y"][:, :16]
     png = dump(paths["height"])["Y"][:, :16]
     assert np.allclose(lo + png * (hi - lo), exr, atol=(hi - lo) * 1e-4)
@@ -297,9 +298,12 @@ def test_the_same_files_on_one_and_two_threads(tmp_path):
     (dict(uvs=np.zeros((2, 3, 2))), "uvs"),
     (dict(corner_normals=np.zeros((128, 3, 4))), "corner_normals"),
     (dict(corner_tangents=np.zeros((128, 3, 3))), "corner_tangents"),
-    (dict(detail={"edge_wiggle": 1}), "unknown keys"),
-    (dict(detail={"edge_noise": 2}), "edge_noise"),
-    (dict(detail="strong"), "dict"),
+    (dict(look={"edge_wiggle": 1}), "unknown keys"),
+    (dict(look={"relief": 9}), "relief"),
+    (dict(look={"steel": "chrome"}), "steel"),
+    (dict(look="strong"), "dict"),
+    (dict(metres_per_unit=0), "metres_per_unit"),
+    (dict(layers={"rust_color": np.zeros((81, 2))}), "shape"),
     (dict(directory="/nonexistent/folder"), "existing folder"),
 ])
 def test_bad_input(tmp_path, kwargs, message):

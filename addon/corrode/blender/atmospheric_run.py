@@ -5,13 +5,13 @@
                                    (render UV map), the painted masks (vertex groups
                                    corrode_scratch / corrode_grease -> k_str / k_gr), the galvanic
                                    partners and, optionally, the occluders (mesh_io, bpy)
-      -> AtmosphericRun.run()      corrode.sim.simulate_atmospheric (seed 001's texel walk), then
-                                   corrode.sim.brdf_parameters of the oxides (no bpy)
+      -> AtmosphericRun.run()      corrode.sim.simulate_atmospheric (seed 001's texel walk and the
+                                   look's state), then corrode.sim.look.vertex_look (no bpy)
       -> AtmosphericRun.commit()   POINT attributes rust_loss (m), rust_hole, rust_magnetite,
                                    rust_hematite, rust_goethite, rust_lepidocrocite,
-                                   rust_maghemite, rust_porosity, rust_roughness, rust_age (years,
-                                   -1 clean), rust_color (FLOAT_COLOR) and rust_metallic for the
-                                   Corrode Rust material; the texel maps as three packed float
+                                   rust_maghemite, rust_age (years, -1 clean), rust_thickness and
+                                   rust_front (m), rust_color (FLOAT_COLOR, the rust's own colour),
+                                   rust_roughness and rust_metallic (the look at the vertex); the texel maps as three packed float
                                    images "Corrode Maps <object> loss|oxides|surface"; the report
                                    on Object.corrode.
 
@@ -30,7 +30,6 @@ OXIDES = ("magnetite", "hematite", "goethite", "lepidocrocite", "maghemite")
 # The names this run writes live in naming.py; these aliases keep them importable from here
 # (batch.py, seawater_run.py and the tests read them as atmospheric_run.X).
 ATMOSPHERIC_LAYERS = naming.ATMOSPHERIC_LAYERS
-METALLIC_ATTRIBUTE = naming.METALLIC_ATTRIBUTE
 ATMOSPHERIC_ATTRIBUTES = naming.ATMOSPHERIC_ATTRIBUTES
 SEAWATER_ONLY = naming.SEAWATER_ONLY
 ATMOSPHERIC_ONLY = naming.ATMOSPHERIC_ONLY
@@ -113,17 +112,17 @@ class AtmosphericRun(SimulationRun):
 
         obj = self._target(objects)
         values = {attribute: self.result[key] for attribute, key in ATMOSPHERIC_LAYERS.items()}
-        values[METALLIC_ATTRIBUTE] = self.appearance["metallic"]
+        values.update({attribute: self.appearance[key] for attribute, key in naming.LOOK_ATTRIBUTES.items()})
         from ..materials import rust
-        color = rust.bare_iron_where_clean(values, self.appearance["color"], self.result["age"])
         count = len(obj.data.vertices)
         for name, array in values.items():  # check everything before the first write
             if np.shape(array) != (count,):
                 raise mesh_io.MeshError(f"'{name}' has shape {np.shape(array)}, expected ({count},)")
         images = self._write_maps(bpy, obj)
         mesh_io.write_point_attributes(obj.data, values, remove=SEAWATER_ONLY)
-        rust.write_color(obj.data, color, self.result["age"])  # alpha: coverage
-        rust.set_run_properties(obj, end=self.sim_kwargs["years"], age_counts_back=True)  # age: years since
+        rust.write_color(obj.data, self.result["color"], self.result["age"])  # alpha: coverage
+        # Age: years since it corroded; the layer grows as the laws do, about as the square root.
+        rust.set_run_properties(obj, end=self.sim_kwargs["years"], age_counts_back=True, growth_exponent=0.5)
         keys = obj.data.shape_keys
         stale_key = keys.key_blocks.get(naming.BLISTER_SHAPE_KEY) if keys is not None else None
         if stale_key is not None:
@@ -198,10 +197,9 @@ class AtmosphericRun(SimulationRun):
         shapes = {np.shape(maps[c]) for _, channels in MAP_IMAGES for c in channels if c in maps}
         if MAP_IMAGES[0][1][0] not in maps or len(shapes) != 1 or len(next(iter(shapes))) != 2:
             raise ValueError(f"the texel maps have shapes {sorted(shapes)}, expected one (H, W)")
-        appearance = sim.brdf_parameters(
-            {name: np.asarray(result[name], dtype=np.float32) for name in OXIDES})
-        if np.shape(appearance["color"]) != (n, 3):
-            raise ValueError(f"colour has shape {np.shape(appearance['color'])}, expected ({n}, 3)")
+        if np.shape(result["color"]) != (n, 3):
+            raise ValueError(f"colour has shape {np.shape(result['color'])}, expected ({n}, 3)")
+        appearance = sim.look.vertex_look(self.vertices, result)
         self.result, self.appearance = result, appearance
 
     def _discard(self):

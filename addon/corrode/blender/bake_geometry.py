@@ -1,6 +1,7 @@
 """What a bake reads from Blender: the evaluated mesh in the object's own space (the material's
-Object coordinates, so the baked boundary noise lands where the material draws it), the UVs,
-split normals and MikkTSpace tangents of every triangle corner, and the rust layers.
+Object coordinates, so the look's detail lands where the material draws it), the UVs, split
+normals and MikkTSpace tangents of every triangle corner, and the rust layers (lengths in metres,
+as the runs wrote them; the baker draws at Object coordinates x the object's metres per unit).
 
 Blender computes the tangents itself (Mesh.calc_tangents, MikkTSpace), so a baked normal map is
 decoded by Blender's Normal Map node exactly as it was encoded. Split normals come from
@@ -11,18 +12,13 @@ import numpy as np
 
 from . import mesh_io, naming
 
-# Per-vertex rust layers a bake uses (attribute -> the baker's layer name). Heights are metres.
+# Per-vertex rust layers a bake uses (attribute -> the baker's layer name); lengths in metres.
 BAKE_LAYERS = {f"rust_{name}": name for name in (
     "magnetite", "hematite", "goethite", "lepidocrocite", "maghemite",
-    "deposit", "pit", "crack", "blister", "loss", "hole", "age")}
-LENGTH_LAYERS = ("blister", "loss")  # world metres, turned into the object's own units
-
-
-def object_scale(obj):
-    """The object's mean linear scale (cube root of |det| of its world matrix), > 0."""
-    m = np.array(obj.matrix_world, dtype=np.float64)[:3, :3]
-    det = abs(float(np.linalg.det(m)))
-    return det ** (1.0 / 3.0) if det > 0 else 1.0
+    "deposit", "pit", "crack", "blister", "loss", "hole", "age", "thickness", "front")}
+# Per-texel channels of an atmospheric run's packed maps the bake uses.
+BAKE_TEXEL_LAYERS = ("loss", "hole", "age", "magnetite", "hematite", "goethite", "lepidocrocite", "maghemite",
+                     "front", "through")
 
 
 def _corner_normals(mesh, loops):
@@ -90,24 +86,22 @@ def read_geometry(obj, depsgraph):
 
 
 def read_layers(obj):
-    """{layer: float32 (N,)} of the rust layers on the object's mesh, lengths in object units."""
-    scale = object_scale(obj)
+    """{layer: float32 (N,)} of the rust layers on the object's mesh, and "color" (N, 3), the
+    rust's own colour of rust_color."""
     layers = {}
     for attribute, layer in BAKE_LAYERS.items():
         values = mesh_io.read_point_attribute(obj.data, attribute)
-        if values is None:
-            continue
-        values = np.asarray(values, dtype=np.float32)
-        if layer in LENGTH_LAYERS:
-            values = values / np.float32(scale)
-        layers[layer] = values
+        if values is not None:
+            layers[layer] = np.asarray(values, dtype=np.float32)
+    rgba = mesh_io.read_point_colors(obj.data, naming.COLOR_ATTRIBUTE)
+    if rgba is not None and layers:
+        layers["color"] = np.ascontiguousarray(rgba[:, :3])
     return layers
 
 
 def read_texel_maps(obj):
     """{layer: float32 (H, W)} from the packed maps of an atmospheric run (row 0 at the bottom,
-    as the baker takes them), lengths in object units; {} when the object has none."""
-    scale = object_scale(obj)
+    as the baker takes them); {} when the object has none."""
     maps = {}
     for kind, channels in naming.MAP_IMAGES:
         image = getattr(obj.corrode, "maps_" + kind, None)
@@ -120,10 +114,6 @@ def read_texel_maps(obj):
         image.pixels.foreach_get(pixels)
         pixels = pixels.reshape(height, width, 4)
         for i, channel in enumerate(channels):
-            if channel is None or channel == "coverage" or channel not in BAKE_LAYERS.values():
-                continue
-            plane = np.ascontiguousarray(pixels[..., i])
-            if channel in LENGTH_LAYERS:
-                plane = plane / np.float32(scale)
-            maps[channel] = plane
+            if channel in BAKE_TEXEL_LAYERS:
+                maps[channel] = np.ascontiguousarray(pixels[..., i])
     return maps

@@ -22,7 +22,6 @@ from . import bake_geometry, mesh_io
 from .fields_run import SimulationRun
 
 BAKE_REPORT_KEY = "bake_report"  # ID property on Object.corrode: the last bake's files and figures
-NOISE_SCALE_KEY = "corrode_noise_scale"  # object custom property the material's noise reads
 
 
 def resolve_directory(path, blend_path):
@@ -85,7 +84,11 @@ class BakeRun(SimulationRun):
         vertices, triangles, uvs, normals, tangents, _ = bake_geometry.read_geometry(obj, depsgraph)
         layers = bake_geometry.read_layers(obj)
         if use_texel_maps:
-            layers.update(bake_geometry.read_texel_maps(obj))
+            texel_maps = bake_geometry.read_texel_maps(obj)
+            if texel_maps:  # the baker derives the colour and the layer texel by texel from these
+                layers.pop("color", None)
+                layers.pop("thickness", None)
+            layers.update(texel_maps)
         if not any(name != "age" for name in layers):
             raise mesh_io.MeshError(f"'{obj.name}' has no rust to bake: run Simulate first")
         if os.path.exists(directory) and not os.path.isdir(directory):
@@ -95,11 +98,12 @@ class BakeRun(SimulationRun):
             os.makedirs(directory, exist_ok=True)
         except OSError as exc:
             raise mesh_io.MeshError(f"Cannot create the folder '{directory}': {exc.strerror}") from None
-        detail = {}
-        if NOISE_SCALE_KEY in obj:  # the material's noise scale, so both draw the same edges
-            detail["noise_scale"] = float(obj[NOISE_SCALE_KEY])
+        from ..materials import rust
+
+        # The look the material draws (the object's settings and scale), so both show the same rust.
         kwargs = {"resolution": int(resolution), "margin": int(margin), "directory": directory,
-                  "name": obj.name, "formats": tuple(formats), "preset": preset, "detail": detail or None}
+                  "name": obj.name, "formats": tuple(formats), "preset": preset, "look": rust.object_look(obj),
+                  "metres_per_unit": rust.metres_per_unit(obj)}
         return cls(obj.name, vertices, triangles, kwargs, uvs, normals, tangents, layers, material)
 
     def commit(self, objects):

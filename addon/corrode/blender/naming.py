@@ -101,11 +101,14 @@ SEAWATER_LAYERS = {
     "rust_pit": "pit",
     "rust_crack": "crack",
     "rust_age": "age",
+    "rust_loss": "loss",
+    "rust_thickness": "thickness",
+    "rust_front": "front",
 }
-COLOR_ATTRIBUTE = "rust_color"        # FLOAT_COLOR, POINT, linear
-BRDF_ATTRIBUTES = {"rust_roughness": "roughness", "rust_metallic": "metallic",
-                   "rust_porosity": "porosity"}
-SEAWATER_ATTRIBUTES = tuple(SEAWATER_LAYERS) + (COLOR_ATTRIBUTE,) + tuple(BRDF_ATTRIBUTES)
+COLOR_ATTRIBUTE = "rust_color"        # FLOAT_COLOR, POINT, linear: the rust's own colour (docs/look.md)
+# The look at each vertex (corrode.sim.look.vertex_look), for exporters and viewport display.
+LOOK_ATTRIBUTES = {"rust_roughness": "roughness", "rust_metallic": "metallic"}
+SEAWATER_ATTRIBUTES = tuple(SEAWATER_LAYERS) + (COLOR_ATTRIBUTE,) + tuple(LOOK_ATTRIBUTES)
 BLISTER_SHAPE_KEY = "Corrode Blisters"
 HISTORY_IMAGE_PREFIX = "Corrode History "
 
@@ -139,12 +142,11 @@ ATMOSPHERIC_LAYERS = {
     "rust_goethite": "goethite",
     "rust_lepidocrocite": "lepidocrocite",
     "rust_maghemite": "maghemite",
-    "rust_porosity": "porosity",
-    "rust_roughness": "roughness",
     "rust_age": "age",
+    "rust_thickness": "thickness",
+    "rust_front": "front",
 }
-METALLIC_ATTRIBUTE = "rust_metallic"
-ATMOSPHERIC_ATTRIBUTES = tuple(ATMOSPHERIC_LAYERS) + (COLOR_ATTRIBUTE, METALLIC_ATTRIBUTE)
+ATMOSPHERIC_ATTRIBUTES = tuple(ATMOSPHERIC_LAYERS) + (COLOR_ATTRIBUTE,) + tuple(LOOK_ATTRIBUTES)
 # Layers only one model makes: stale on an object the other model has just rusted.
 SEAWATER_ONLY = tuple(n for n in SEAWATER_ATTRIBUTES if n not in ATMOSPHERIC_ATTRIBUTES)
 ATMOSPHERIC_ONLY = tuple(n for n in ATMOSPHERIC_ATTRIBUTES if n not in SEAWATER_ATTRIBUTES)
@@ -154,7 +156,7 @@ ATMOSPHERIC_ONLY = tuple(n for n in ATMOSPHERIC_ATTRIBUTES if n not in SEAWATER_
 MAP_IMAGES = (
     ("loss", ("loss", "hole", "coverage", "age")),
     ("oxides", ("magnetite", "hematite", "goethite", "lepidocrocite")),
-    ("surface", ("maghemite", "porosity", "roughness", None)),
+    ("surface", ("maghemite", "front", "through", None)),
 )
 MAP_IMAGE_PREFIX = "Corrode Maps "
 REPORT_KEY = "atmospheric_report"  # ID property on Object.corrode: the last run's report

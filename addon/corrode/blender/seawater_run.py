@@ -3,13 +3,14 @@
     CORRODE_OT_simulate (ui/operators.py; invoke -> worker thread + modal timer, or execute)
       -> SeawaterRun.prepare()  reads the evaluated mesh + occluders (the blister shape key of an
                                 earlier run muted, so a rerun starts from the bare shape)
-      -> SeawaterRun.run()      corrode.sim.simulate_seawater, then corrode.sim.brdf_parameters
-                                of the layers (no bpy: may run on a worker thread)
+      -> SeawaterRun.run()      corrode.sim.simulate_seawater (the layers and the look's state),
+                                then corrode.sim.look.vertex_look (no bpy: may run on a worker thread)
       -> SeawaterRun.commit()   the history plot (PNG, loaded and packed as the image
                                 "Corrode History <object>"), the POINT attributes rust_magnetite,
                                 rust_hematite, rust_blister (height, m), rust_deposit, rust_pit,
-                                rust_crack, rust_age, rust_color (FLOAT_COLOR), rust_roughness,
-                                rust_metallic, rust_porosity, and on request the shape key
+                                rust_crack, rust_age, rust_loss (m), rust_thickness (m), rust_front
+                                (m), rust_color (FLOAT_COLOR, the rust's own colour), rust_roughness,
+                                rust_metallic (the look at the vertex), and on request the shape key
                                 "Corrode Blisters" (vertex + normal * rust_blister).
 
 The model's settings (Object.corrode.to_seawater_kwargs: iterations, frequency, weights, the
@@ -27,9 +28,6 @@ import numpy as np
 
 from . import mesh_io, naming
 from .fields_run import SimulationRun
-
-LAYERS_FOR_APPEARANCE = ("magnetite", "hematite", "deposit", "pit", "crack")
-
 
 class SeawaterRun(SimulationRun):
     kind = "seawater"
@@ -74,9 +72,8 @@ class SeawaterRun(SimulationRun):
 
         obj = self._target(objects)
         values = {attribute: self.result[layer] for attribute, layer in naming.SEAWATER_LAYERS.items()}
-        values.update({attribute: self.appearance[key] for attribute, key in naming.BRDF_ATTRIBUTES.items()})
+        values.update({attribute: self.appearance[key] for attribute, key in naming.LOOK_ATTRIBUTES.items()})
         from ..materials import rust
-        color = rust.bare_iron_where_clean(values, self.appearance["color"], self.result["age"])
         count = len(obj.data.vertices)
         for name, array in values.items():  # check everything before the first write
             if np.shape(array) != (count,):
@@ -86,9 +83,10 @@ class SeawaterRun(SimulationRun):
         image = self._write_plot(bpy, obj)
         mesh_io.write_point_attributes(obj.data, values, remove=ATMOSPHERIC_ONLY)
         forget_atmospheric_run(bpy, obj)
-        rust.write_color(obj.data, color, self.result["age"])  # alpha: coverage
+        rust.write_color(obj.data, self.result["color"], self.result["age"])  # alpha: coverage
+        # Age: the iteration it rusted at; the layer grows about linearly under water (physics.md).
         rust.set_run_properties(obj, end=self.sim_kwargs.get("iterations", self.summary()["iterations"]),
-                                age_counts_back=False)  # age: the iteration it rusted at
+                                age_counts_back=False, growth_exponent=1.0)
         key = _blister_key(obj)
         if self.blister_displacement:
             offsets = mesh_io.local_offsets(obj, self.result["blister_height"])
@@ -155,14 +153,14 @@ class SeawaterRun(SimulationRun):
         if self._cancel.is_set():
             raise sim.Cancelled("cancelled")
         self.stage = "appearance"
-        appearance = sim.brdf_parameters({name: result[name] for name in LAYERS_FOR_APPEARANCE})
         n = len(self.vertices)
         for layer in naming.SEAWATER_LAYERS.values():
             array = np.asarray(result[layer])
             if array.shape != (n,) or not np.isfinite(array).all():
                 raise ValueError(f"layer {layer} has shape {array.shape} or non-finite values")
-        if np.shape(appearance["color"]) != (n, 3):
-            raise ValueError(f"colour has shape {np.shape(appearance['color'])}, expected ({n}, 3)")
+        if np.shape(result["color"]) != (n, 3):
+            raise ValueError(f"colour has shape {np.shape(result['color'])}, expected ({n}, 3)")
+        appearance = sim.look.vertex_look(self.vertices, result)
         self.result, self.appearance = result, appearance
 
     def _discard(self):

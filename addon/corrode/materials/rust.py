@@ -1,32 +1,31 @@
-"""The "Corrode Rust" materials: a run's appearance in a render, from the attributes or from baked maps.
+"""The "Corrode Rust" materials: a run's look in a render, from the attributes or from baked maps.
 
 From the attributes: one material, "Corrode Rust", shared by every rusted object (show):
 
-    Attributes rust_color (+ alpha = coverage), rust_roughness, rust_metallic, rust_blister,
-      rust_loss, rust_pit, rust_crack, rust_hole; object property corrode_noise_scale
-        -> Corrode Rust Boundary (shaders/rust_boundary.json: the docs/baking.md rules)
-    Attribute rust_age, the coverage; object properties corrode_time_end, corrode_age_counts_back
-        -> Corrode Rust Time (shaders/rust_time.json: the Time input)
-    Boundary Rust x Time Visible, the rust-only values, the Geometry normal
+    Object coordinates x corrode_metres_per_unit (the position in metres), the attributes
+      rust_color (+ alpha = coverage), rust_front, rust_thickness, rust_loss, rust_hole, rust_pit,
+      rust_crack, rust_blister, rust_deposit, the onset from rust_age (Corrode Rust Time), the
+      object's look properties (corrode_look_*, corrode_steel_*)
+        -> Corrode Rust Look (shaders/rust_look.json: the look of docs/look.md, with Time)
         -> Corrode Rust Surface (shaders/rust_surface.json) -> Material Output Surface, Displacement
 
 From baked maps: one material per object, "Corrode Rust <object>" (show_baked): Image Texture
 nodes on the render UV map (base_color, roughness, metallic, normal through a tangent-space Normal
-Map node, height, opacity, age) into the same Corrode Rust Time and Corrode Rust Surface groups.
+Map node, height, opacity, age) into Corrode Rust Reveal (shaders/rust_reveal.json: the maps at
+Time) and the same Corrode Rust Surface.
 
-Both expose the same Time input on the "Corrode Rust Time" group node (keyframe its Time socket).
-Building again rebuilds the material in place (never duplicated), the groups only when their
-definition changed (node_builder.build_named_group), and keeps the
-values typed into the group nodes' unlinked inputs (Time, Displacement, Edge Noise, ...) and the
-keyframes on them, so a rerun does not undo an artist's settings. Showing a material sets the
-object's slots to an object-level link, as the Corrode Preview does, so the mesh's own materials
-come back when it is hidden.
+Both have a Time input: on the "Corrode Rust Look" node (from the attributes) or the "Corrode Rust
+Reveal" node (baked); time_socket(material) gives it. Building again rebuilds the material in
+place (never duplicated), the groups only when their definition changed
+(node_builder.build_named_group), and keeps the values typed into the group nodes' unlinked inputs
+(Time, Displacement, ...) and the keyframes on them, so a rerun does not undo an artist's settings.
+Showing a material sets the object's slots to an object-level link, as the Corrode Preview does,
+so the mesh's own materials come back when it is hidden.
 
-The boundary detail's settings come from corrode.sim.bake.boundary_detail()
-(BOUNDARY_DETAIL_DEFAULTS, which the native baker uses too); the per-object ones (noise scale,
-the run's end, whether age counts back) are object custom properties the runs set
-(set_run_properties), read by Attribute nodes of type OBJECT, so one material serves objects of
-any size and either model. docs/material.md has the whole story.
+What is per object (the run's end, whether its age counts back, the layer's growth, the scale to
+metres, the look's settings) are object custom properties the runs and show() set
+(set_run_properties, set_look_properties), read by Attribute nodes of type OBJECT, so one material
+serves objects of any size, either model and any look. docs/material.md has the whole story.
 """
 
 import json
@@ -40,109 +39,77 @@ import bpy
 from . import node_builder
 from ..blender import naming
 
-GROUP_DEFINITIONS = ("rust_boundary", "rust_time", "rust_surface")
+GROUP_DEFINITIONS = ("rust_look", "rust_time", "rust_surface")
+BAKED_GROUP_DEFINITIONS = ("rust_time", "rust_reveal", "rust_surface")
 MATERIAL_NAME = "Corrode Rust"
 BAKED_MATERIAL_PREFIX = "Corrode Rust "
-MATERIAL_VERSION = 2
+MATERIAL_VERSION = 3
 
-BOUNDARY_NODE = "Corrode Rust Boundary"
+LOOK_NODE = "Corrode Rust Look"
 TIME_NODE = "Corrode Rust Time"
+REVEAL_NODE = "Corrode Rust Reveal"
 GROUP_NODE = "Corrode Rust Surface"
 OUTPUT_NODE = "Corrode Output"
-MASK_NODE = "Corrode Rust Mask"
 
-NOISE_SCALE_PROPERTY = "corrode_noise_scale"        # Noise Texture Scale (object space, 1/m)
-TIME_END_PROPERTY = "corrode_time_end"              # iterations (seawater) or years (atmospheric)
+TIME_END_PROPERTY = "corrode_time_end"                # iterations (seawater) or years (atmospheric)
 AGE_COUNTS_BACK_PROPERTY = "corrode_age_counts_back"  # 1: rust_age is the time since corrosion
-
-# Bare iron as layers_to_brdf gives it to a clean vertex (native/core/appearance: iron_f0() of
-# Johnson & Christy's n, k; AppearanceSettings.metal_roughness; metallic 1). The groups' "Iron"
-# input defaults hold the same numbers.
-IRON_COLOR = (0.532359, 0.512143, 0.496133)
-IRON_ROUGHNESS = 0.25
-IRON_METALLIC = 1.0
+METRES_PROPERTY = "corrode_metres_per_unit"           # object units to metres: the look's lengths
+GROWTH_PROPERTY = "corrode_growth_exponent"           # the layer grows as age^n
+# The look's settings (corrode.sim.look), per object.
+LOOK_PROPERTIES = {"relief": "corrode_look_relief", "feature_scale": "corrode_look_feature_scale",
+                   "tone": "corrode_look_tone"}
+STEEL_COLOR_PROPERTY = "corrode_steel_color"
+STEEL_ROUGHNESS_PROPERTY = "corrode_steel_roughness"
+STEEL_METALLIC_PROPERTY = "corrode_steel_metallic"
+STEEL_PROPERTY = "corrode_steel"                      # the condition's name, for the panel and the bake
 
 # (attribute (GEOMETRY), node name, output socket, group node, group input).
 GEOMETRY_ATTRIBUTES = (
-    (naming.COLOR_ATTRIBUTE, "Corrode Color", "Color", BOUNDARY_NODE, "Color"),
-    (naming.COLOR_ATTRIBUTE, "Corrode Color", "Alpha", BOUNDARY_NODE, "Coverage"),
+    (naming.COLOR_ATTRIBUTE, "Corrode Color", "Color", LOOK_NODE, "Rust Color"),
     (naming.COLOR_ATTRIBUTE, "Corrode Color", "Alpha", TIME_NODE, "Coverage"),
-    ("rust_roughness", "Corrode Roughness", "Fac|Factor", BOUNDARY_NODE, "Roughness"),
-    ("rust_metallic", "Corrode Metallic", "Fac|Factor", BOUNDARY_NODE, "Metallic"),
-    ("rust_blister", "Corrode Blister", "Fac|Factor", BOUNDARY_NODE, "Blister"),
-    ("rust_loss", "Corrode Loss", "Fac|Factor", BOUNDARY_NODE, "Loss"),
-    ("rust_pit", "Corrode Pit", "Fac|Factor", BOUNDARY_NODE, "Pit"),
-    ("rust_crack", "Corrode Crack", "Fac|Factor", BOUNDARY_NODE, "Crack"),
-    ("rust_hole", "Corrode Hole", "Fac|Factor", BOUNDARY_NODE, "Hole"),
+    ("rust_front", "Corrode Front", "Fac|Factor", LOOK_NODE, "Front"),
+    ("rust_thickness", "Corrode Thickness", "Fac|Factor", LOOK_NODE, "Thickness"),
+    ("rust_loss", "Corrode Loss", "Fac|Factor", LOOK_NODE, "Loss"),
+    ("rust_hole", "Corrode Hole", "Fac|Factor", LOOK_NODE, "Through"),
+    ("rust_pit", "Corrode Pit", "Fac|Factor", LOOK_NODE, "Pit"),
+    ("rust_crack", "Corrode Crack", "Fac|Factor", LOOK_NODE, "Crack"),
+    ("rust_blister", "Corrode Blister", "Fac|Factor", LOOK_NODE, "Blister"),
+    ("rust_deposit", "Corrode Deposit", "Fac|Factor", LOOK_NODE, "Deposit"),
     ("rust_age", "Corrode Age", "Fac|Factor", TIME_NODE, "Age"),
 )
-# (object custom property, Attribute (OBJECT) node name, group node, group input).
+# (object custom property, Attribute (OBJECT) node name, output, [(group node, group input)]).
 OBJECT_ATTRIBUTES = (
-    (NOISE_SCALE_PROPERTY, "Corrode Noise Scale", BOUNDARY_NODE, "Noise Scale"),
-    (TIME_END_PROPERTY, "Corrode Time End", TIME_NODE, "End"),
-    (AGE_COUNTS_BACK_PROPERTY, "Corrode Age Counts Back", TIME_NODE, "Age Counts Back"),
+    (TIME_END_PROPERTY, "Corrode Time End", "Fac|Factor", ((TIME_NODE, "End"), (LOOK_NODE, "End"))),
+    (AGE_COUNTS_BACK_PROPERTY, "Corrode Age Counts Back", "Fac|Factor", ((TIME_NODE, "Age Counts Back"),)),
+    (GROWTH_PROPERTY, "Corrode Growth", "Fac|Factor", ((LOOK_NODE, "Growth Exponent"),)),
+    (LOOK_PROPERTIES["relief"], "Corrode Relief", "Fac|Factor", ((LOOK_NODE, "Relief"),)),
+    (LOOK_PROPERTIES["feature_scale"], "Corrode Feature Scale", "Fac|Factor", ((LOOK_NODE, "Feature Scale"),)),
+    (LOOK_PROPERTIES["tone"], "Corrode Tone", "Fac|Factor", ((LOOK_NODE, "Tone"),)),
+    (STEEL_COLOR_PROPERTY, "Corrode Steel Color", "Color", ((LOOK_NODE, "Steel Color"),)),
+    (STEEL_ROUGHNESS_PROPERTY, "Corrode Steel Roughness", "Fac|Factor", ((LOOK_NODE, "Steel Roughness"),)),
+    (STEEL_METALLIC_PROPERTY, "Corrode Steel Metallic", "Fac|Factor", ((LOOK_NODE, "Steel Metallic"),)),
 )
-
-
-# --- boundary-detail settings --------------------------------------------------------------------
-
-# corrode.sim.bake.BOUNDARY_DETAIL_DEFAULTS key -> Corrode Rust Boundary input. noise_scale is per
-# object (the object property, see noise_scale()); scale_bump_scale goes in as its ratio to it.
-_BOUNDARY_INPUTS = {"edge_noise": "Edge Noise", "noise_detail": "Noise Detail",
-                    "noise_roughness": "Noise Roughness", "edge_band": "Band Width",
-                    "edge_bump": "Edge Height", "scale_bump": "Scale Height", "pit_depth": "Pit Depth"}
-
-
-def boundary_settings(vertices=None):
-    """The boundary-detail settings the native baker uses too (corrode.sim.bake.boundary_detail:
-    BOUNDARY_DETAIL_DEFAULTS with the scales derived from the bounding diagonal of `vertices`)."""
-    from ..sim import bake
-
-    return bake.boundary_detail(None, vertices)
-
-
-def _object_vertices(obj):
-    mesh = obj.data
-    co = np.empty(len(mesh.vertices) * 3, dtype=np.float32)
-    mesh.vertices.foreach_get("co", co)
-    return co.reshape(-1, 3)
-
-
-def noise_scale(obj):
-    """The Noise Texture Scale for `obj` (object space, 1/m): the defaults' noise cells across the
-    object-space bounding-box diagonal, so the pattern looks alike on objects of any size."""
-    return float(boundary_settings(_object_vertices(obj))["noise_scale"])
-
-
-def _group_settings():
-    settings = boundary_settings()
-    values = {name: float(settings[key]) for key, name in _BOUNDARY_INPUTS.items()}
-    values["Scale Noise Ratio"] = float(settings["scale_bump_scale"]) / float(settings["noise_scale"])
-    values["Noise Scale"] = float(settings["noise_scale"])  # unlinked only: objects without the property
-    return values
+BAKED_OBJECT_ATTRIBUTES = (
+    (TIME_END_PROPERTY, "Corrode Time End", "Fac|Factor", ((TIME_NODE, "End"), (REVEAL_NODE, "End"))),
+    (AGE_COUNTS_BACK_PROPERTY, "Corrode Age Counts Back", "Fac|Factor", ((TIME_NODE, "Age Counts Back"),)),
+    (STEEL_COLOR_PROPERTY, "Corrode Steel Color", "Color", ((REVEAL_NODE, "Steel Color"),)),
+    (STEEL_ROUGHNESS_PROPERTY, "Corrode Steel Roughness", "Fac|Factor", ((REVEAL_NODE, "Steel Roughness"),)),
+    (STEEL_METALLIC_PROPERTY, "Corrode Steel Metallic", "Fac|Factor", ((REVEAL_NODE, "Steel Metallic"),)),
+)
 
 
 # --- what a run writes for the material ----------------------------------------------------------
 
-def bare_iron_where_clean(values, rgb, age):
-    """Bare iron's colour, roughness and metallic at the clean vertices (rust_age < 0), where the
-    material and the baker show bare iron anyway: a run can leave a trace of oxide on a vertex that
-    never rusted, and the material's unmixing (v - (1 - c) iron) / c needs iron there to be exact.
-    Replaces values["rust_roughness"] / ["rust_metallic"] (when present) by corrected copies and
-    returns the corrected (N, 3) colour."""
-    clean = np.asarray(age).reshape(-1) < 0
-    rgb = np.array(rgb, dtype=np.float32).reshape(-1, 3)
-    rgb[clean] = IRON_COLOR
-    for name, iron in (("rust_roughness", IRON_ROUGHNESS), ("rust_metallic", IRON_METALLIC)):
-        if name in values:
-            array = np.array(values[name], dtype=np.float32)
-            array[clean] = iron
-            values[name] = array
-    return rgb
+def metres_per_unit(obj):
+    """Object units to metres: the object's mean scale (the runs work in world metres)."""
+    scale = obj.matrix_world.to_scale()
+    value = (abs(scale.x) * abs(scale.y) * abs(scale.z)) ** (1.0 / 3.0)
+    return float(value) if value > 0 and math.isfinite(value) else 1.0
 
 
 def write_color(mesh, rgb, age):
-    """rust_color (POINT FLOAT_COLOR, linear RGB) with alpha = coverage: 1 where age >= 0, else 0."""
+    """rust_color (POINT FLOAT_COLOR, linear RGB: the rust's own colour) with alpha = coverage:
+    1 where age >= 0, else 0."""
     from ..blender import mesh_io
 
     mesh_io.write_point_colors(mesh, naming.COLOR_ATTRIBUTE, rgb)
@@ -152,11 +119,49 @@ def write_color(mesh, rgb, age):
     mesh.update()
 
 
-def set_run_properties(obj, end, age_counts_back):
+def object_look(obj):
+    """The look's settings of `obj` (corrode.sim.look.look_settings keys), from its properties."""
+    from ..sim import look
+
+    settings = dict(look.LOOK_DEFAULTS)
+    for key, prop in LOOK_PROPERTIES.items():
+        if prop in obj:
+            settings[key] = float(obj[prop])
+    if obj.get(STEEL_PROPERTY) in look.STEEL_CONDITIONS:
+        settings["steel"] = obj[STEEL_PROPERTY]
+    return settings
+
+
+def set_look_properties(obj, settings):
+    """The object properties the material reads for the look (settings: look_settings keys)."""
+    from ..sim import look
+
+    settings = look.look_settings(settings)
+    for key, prop in LOOK_PROPERTIES.items():
+        obj[prop] = float(settings[key])
+    color, roughness, metallic = look.steel_appearance(settings["steel"])
+    obj[STEEL_PROPERTY] = settings["steel"]
+    obj[STEEL_COLOR_PROPERTY] = list(color)
+    obj[STEEL_ROUGHNESS_PROPERTY] = roughness
+    obj[STEEL_METALLIC_PROPERTY] = metallic
+
+
+def _ensure_object_properties(obj):
+    if METRES_PROPERTY not in obj:
+        obj[METRES_PROPERTY] = metres_per_unit(obj)
+    if GROWTH_PROPERTY not in obj:
+        obj[GROWTH_PROPERTY] = 0.5
+    if STEEL_COLOR_PROPERTY not in obj or any(prop not in obj for prop in LOOK_PROPERTIES.values()):
+        set_look_properties(obj, object_look(obj))
+
+
+def set_run_properties(obj, end, age_counts_back, growth_exponent=0.5):
     """The object custom properties the material reads; a rerun replaces them."""
     obj[TIME_END_PROPERTY] = float(end)
     obj[AGE_COUNTS_BACK_PROPERTY] = 1.0 if age_counts_back else 0.0
-    obj[NOISE_SCALE_PROPERTY] = noise_scale(obj)
+    obj[GROWTH_PROPERTY] = float(growth_exponent)
+    obj[METRES_PROPERTY] = metres_per_unit(obj)
+    set_look_properties(obj, object_look(obj))
 
 
 # --- building ----------------------------------------------------------------------------------------
@@ -211,12 +216,6 @@ def _group_node(tree, name, group, location, width=220):
     node.location = location
     node.width = width
     return node
-
-
-def _set_iron(node):
-    _socket(node, "Iron Color").default_value = IRON_COLOR + (1.0,)
-    _socket(node, "Iron Roughness").default_value = IRON_ROUGHNESS
-    _socket(node, "Iron Metallic").default_value = IRON_METALLIC
 
 
 def _blend_settings(material):
@@ -299,7 +298,6 @@ def _prepare_tree(material):
 
 def _surface_and_output(tree, groups, location_x):
     surface = _group_node(tree, GROUP_NODE, groups["rust_surface"], (location_x, 0))
-    _set_iron(surface)
     output = tree.nodes.new("ShaderNodeOutputMaterial")
     output.name = OUTPUT_NODE
     output.location = (location_x + 300, 0)
@@ -315,6 +313,19 @@ def find_material():
     return None
 
 
+def _object_attribute_nodes(tree, table, location):
+    """Attribute (OBJECT) nodes of `table` linked into their group inputs."""
+    x, y = location
+    for i, (prop, node_name, output, targets) in enumerate(table):
+        node = tree.nodes.new("ShaderNodeAttribute")
+        node.name = node.label = node_name
+        node.attribute_type = 'OBJECT'
+        node.attribute_name = prop
+        node.location = (x, y - 130 * i)
+        for group_name, group_input in targets:
+            _link(tree, node, output, tree.nodes[group_name], group_input)
+
+
 def ensure_material():
     """The Corrode Rust material from attributes, created or rebuilt in place (never duplicated)."""
     material = find_material()
@@ -324,28 +335,35 @@ def ensure_material():
         material = bpy.data.materials.new(MATERIAL_NAME)
         material["corrode_rust"] = True
     tree = _prepare_tree(material)
-    boundary = _group_node(tree, BOUNDARY_NODE, groups["rust_boundary"], (-350, 250))
-    _set_iron(boundary)
-    for input_name, value in _group_settings().items():
-        _socket(boundary, input_name).default_value = value
-    time_node = _group_node(tree, TIME_NODE, groups["rust_time"], (-350, -350))
-    mask = tree.nodes.new("ShaderNodeMath")
-    mask.name = mask.label = MASK_NODE
-    mask.operation = 'MULTIPLY'
-    mask.location = (-50, -150)
-    _link(tree, boundary, "Rust", mask, "Value")
-    _link(tree, time_node, "Visible", mask, "Value_001")
+    look = _group_node(tree, LOOK_NODE, groups["rust_look"], (-350, 250))
+    time_node = _group_node(tree, TIME_NODE, groups["rust_time"], (-700, -700))
+    _link(tree, time_node, "Onset", look, "Onset")
     surface, _ = _surface_and_output(tree, groups, 150)
-    _link(tree, mask, "Value", surface, "Rust")
-    for output_name in ("Color", "Roughness", "Metallic", "Height", "Hole"):
-        _link(tree, boundary, output_name, surface, output_name)
+    for name in ("Base Color", "Roughness", "Metallic", "Specular", "Height", "Alpha"):
+        _link(tree, look, name, surface, name)
     geometry = tree.nodes.new("ShaderNodeNewGeometry")
     geometry.name = "Corrode Geometry"
     geometry.location = (-50, -450)
     _link(tree, geometry, "Normal", surface, "Normal")
+    # The position in metres: Object coordinates (what the native baker reads too) x the scale.
+    coordinates = tree.nodes.new("ShaderNodeTexCoord")
+    coordinates.name = "Corrode Coordinates"
+    coordinates.location = (-1100, 700)
+    metres = tree.nodes.new("ShaderNodeAttribute")
+    metres.name = metres.label = "Corrode Metres Per Unit"
+    metres.attribute_type = 'OBJECT'
+    metres.attribute_name = METRES_PROPERTY
+    metres.location = (-1100, 500)
+    position = tree.nodes.new("ShaderNodeVectorMath")
+    position.name = position.label = "Corrode Position"
+    position.operation = 'SCALE'
+    position.location = (-850, 650)
+    _link(tree, coordinates, "Object", position, "Vector")
+    _link(tree, metres, "Fac|Factor", position, "Scale")
+    _link(tree, position, "Vector", look, "Position")
 
     attributes = {}
-    for i, (attribute_name, node_name, output, group_name, group_input) in enumerate(GEOMETRY_ATTRIBUTES):
+    for attribute_name, node_name, output, group_name, group_input in GEOMETRY_ATTRIBUTES:
         node = attributes.get(node_name)
         if node is None:
             node = tree.nodes.new("ShaderNodeAttribute")
@@ -353,16 +371,10 @@ def ensure_material():
             node.attribute_name = attribute_name
             if hasattr(node, "attribute_type"):
                 node.attribute_type = 'GEOMETRY'
-            node.location = (-700, 600 - 130 * len(attributes))
+            node.location = (-1100, 300 - 130 * len(attributes))
             attributes[node_name] = node
         _link(tree, node, output, tree.nodes[group_name], group_input)
-    for i, (prop, node_name, group_name, group_input) in enumerate(OBJECT_ATTRIBUTES):
-        node = tree.nodes.new("ShaderNodeAttribute")
-        node.name = node.label = node_name
-        node.attribute_type = 'OBJECT'
-        node.attribute_name = prop
-        node.location = (-700, -900 - 130 * i)
-        _link(tree, node, "Fac|Factor", tree.nodes[group_name], group_input)
+    _object_attribute_nodes(tree, OBJECT_ATTRIBUTES, (-1400, 300))
     _restore(material, saved)
     return material
 
@@ -380,8 +392,7 @@ def _assign(obj, material, added_flag="rust_added_slot"):
 def show(obj):
     """Build the material and show it on every material slot of the object."""
     material = ensure_material()
-    if NOISE_SCALE_PROPERTY not in obj and obj.type == 'MESH' and len(obj.data.vertices):
-        obj[NOISE_SCALE_PROPERTY] = noise_scale(obj)  # rusted before the property existed
+    _ensure_object_properties(obj)  # rusted before the properties existed
     _assign(obj, material)
     return material
 
@@ -472,12 +483,13 @@ def ensure_baked_material(obj, maps):
 
     material = find_baked_material(obj)
     saved = _remember(material)
-    groups = ensure_groups(("rust_time", "rust_surface"))  # the boundary detail is in the maps
+    groups = ensure_groups(BAKED_GROUP_DEFINITIONS)
     if material is None:
         material = bpy.data.materials.new(baked_material_name(obj))
     elif material.name != baked_material_name(obj):
         material.name = baked_material_name(obj)
     material["corrode_rust_baked"] = obj.name
+    _ensure_object_properties(obj)
     tree = _prepare_tree(material)
 
     uv_name = mesh_io.uv_map_name(obj.data) or ""
@@ -500,53 +512,27 @@ def ensure_baked_material(obj, maps):
         _link(tree, uv, "UV", node, "Vector")
         images[kind] = node
 
-    time_node = _group_node(tree, TIME_NODE, groups["rust_time"], (-500, -700))
+    reveal = _group_node(tree, REVEAL_NODE, groups["rust_reveal"], (-450, 100))
+    time_node = _group_node(tree, TIME_NODE, groups["rust_time"], (-750, -700))
     surface, _ = _surface_and_output(tree, groups, 150)
+    for name in ("Base Color", "Roughness", "Metallic", "Specular", "Height", "Alpha"):
+        _link(tree, reveal, name, surface, name)
+    for kind, group_input in (("base_color", "Base Color"), ("roughness", "Roughness"), ("metallic", "Metallic"),
+                              ("opacity", "Opacity")):
+        if kind in images:
+            _link(tree, images[kind], "Color", reveal, group_input)
     if "age" in images:
-        # Rust where age >= 0 (coverage 1, the texel's own age); hidden where it is younger than Time.
+        # Rust where age >= 0, at the texel's own age; the time group gives when it formed.
         rusted = tree.nodes.new("ShaderNodeMath")
         rusted.name = rusted.label = "Corrode Rusted"
         rusted.operation = 'GREATER_THAN'
         rusted.inputs[1].default_value = -0.5
-        rusted.location = (-750, -600)
+        rusted.location = (-750, -500)
         _link(tree, images["age"], "Color", rusted, "Value")
         _link(tree, images["age"], "Color", time_node, "Age")
         _link(tree, rusted, "Value", time_node, "Coverage")
-        hidden = tree.nodes.new("ShaderNodeMath")
-        hidden.name = hidden.label = "Corrode Hidden"
-        hidden.operation = 'SUBTRACT'
-        hidden.inputs[0].default_value = 1.0
-        hidden.location = (-250, -600)
-        _link(tree, time_node, "Visible", hidden, "Value_001")
-        shown = tree.nodes.new("ShaderNodeMath")
-        shown.name = shown.label = MASK_NODE
-        shown.operation = 'MULTIPLY_ADD'  # 1 - rusted (1 - visible)
-        shown.location = (-50, -600)
-        negative = tree.nodes.new("ShaderNodeMath")
-        negative.name = "Corrode Minus Rusted"
-        negative.operation = 'MULTIPLY'
-        negative.inputs[1].default_value = -1.0
-        negative.location = (-150, -750)
-        _link(tree, rusted, "Value", negative, "Value")
-        _link(tree, negative, "Value", shown, "Value")
-        _link(tree, hidden, "Value", shown, "Value_001")
-        shown.inputs[2].default_value = 1.0
-        _link(tree, shown, "Value", surface, "Rust")
-        mask = shown
-    else:
-        _socket(surface, "Rust").default_value = 1.0
-        mask = None
-    for kind, group_input in (("base_color", "Color"), ("roughness", "Roughness"), ("metallic", "Metallic")):
-        if kind in images:
-            _link(tree, images[kind], "Color", surface, group_input)
-    if "opacity" in images:
-        hole = tree.nodes.new("ShaderNodeMath")
-        hole.name = hole.label = "Corrode Hole"
-        hole.operation = 'SUBTRACT'
-        hole.inputs[0].default_value = 1.0
-        hole.location = (-500, 0)
-        _link(tree, images["opacity"], "Color", hole, "Value_001")
-        _link(tree, hole, "Value", surface, "Hole")
+        _link(tree, rusted, "Value", reveal, "Rusted")
+        _link(tree, time_node, "Onset", reveal, "Onset")
     if "height" in images:
         source, output = images["height"], "Color"
         value_range = _height_range(maps) if maps["height"].lower().endswith(".png") else None
@@ -556,10 +542,10 @@ def ensure_baked_material(obj, maps):
             scale.operation = 'MULTIPLY_ADD'
             scale.inputs[1].default_value = value_range[1] - value_range[0]
             scale.inputs[2].default_value = value_range[0]
-            scale.location = (-500, 250)
+            scale.location = (-750, 250)
             _link(tree, source, output, scale, "Value")
             source, output = scale, "Value"
-        _link(tree, source, output, surface, "Height")
+        _link(tree, source, output, reveal, "Height")
     geometry = tree.nodes.new("ShaderNodeNewGeometry")
     geometry.name = "Corrode Geometry"
     geometry.location = (-500, -300)
@@ -570,20 +556,11 @@ def ensure_baked_material(obj, maps):
         normal_map.uv_map = uv_name
         normal_map.location = (-250, -300)
         _link(tree, images["normal"], "Color", normal_map, "Color")
-        if mask is not None:  # flat where the rust is not there yet
-            _link(tree, mask, "Value", normal_map, "Strength")
+        _link(tree, reveal, "Shown", normal_map, "Strength")  # flat where the rust is not there yet
         _link(tree, normal_map, "Normal", surface, "Normal")
     else:
         _link(tree, geometry, "Normal", surface, "Normal")
-    for i, (prop, node_name, group_name, group_input) in enumerate(OBJECT_ATTRIBUTES):
-        if group_name != TIME_NODE:
-            continue
-        node = tree.nodes.new("ShaderNodeAttribute")
-        node.name = node.label = node_name
-        node.attribute_type = 'OBJECT'
-        node.attribute_name = prop
-        node.location = (-750, -900 - 130 * i)
-        _link(tree, node, "Fac|Factor", time_node, group_input)
+    _object_attribute_nodes(tree, BAKED_OBJECT_ATTRIBUTES, (-1400, -700))
     _restore(material, saved)
     # The normal map holds the height's detail; without one the height is a bump.
     _socket(surface, "Bump Strength").default_value = 0.0 if "normal" in images else 1.0
@@ -613,8 +590,9 @@ def is_shown(obj):
 
 
 def time_socket(material):
-    """The material's Time input (the Corrode Rust Time group node's), e.g. to keyframe it."""
-    return _socket(material.node_tree.nodes[TIME_NODE], "Time")
+    """The material's Time input (on its Corrode Rust Look or Reveal node), e.g. to keyframe it."""
+    nodes = material.node_tree.nodes
+    return _socket(nodes[LOOK_NODE] if LOOK_NODE in nodes else nodes[REVEAL_NODE], "Time")
 
 
 def hide(obj):

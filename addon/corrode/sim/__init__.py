@@ -14,27 +14,28 @@ raises ValueError, a cancelled call raises Cancelled, and nothing partial is eve
     >>> quick["resolution"]                          # a first look at 256 x 256 texels
 """
 
-from .appearance import LAYER_NAMES, brdf_parameters
 from . import history_plot
 from .atmospheric import corrosion_law, expected_loss, galvanic_series, simulate_atmospheric
-from .bake import BOUNDARY_DETAIL_DEFAULTS, bake_maps, boundary_detail, safe_file_name
+from .bake import bake_maps, safe_file_name
 from .errors import Cancelled
 from .fields import FIELD_NAMES, compute_fields
+from .look import LOOK_DEFAULTS, LOOK_PRESETS, STEEL_CONDITIONS, evaluate_look, look_settings, steel_appearance
 from .preview_quality import preview_settings
 from .seawater import simulate_seawater
 from .tendencies import RUST_TYPES, TABLE2_WEIGHTS, tendencies
 
 __all__ = [
-    "BOUNDARY_DETAIL_DEFAULTS",
     "Cancelled",
     "FIELD_NAMES",
-    "LAYER_NAMES",
+    "LOOK_DEFAULTS",
+    "LOOK_PRESETS",
     "RUST_TYPES",
+    "STEEL_CONDITIONS",
     "TABLE2_WEIGHTS",
     "bake_maps",
-    "boundary_detail",
-    "brdf_parameters",
+    "evaluate_look",
     "history_plot",
+    "look_settings",
     "safe_file_name",
     "compute_fields",
     "corrosion_law",
@@ -43,5 +44,6 @@ __all__ = [
     "preview_settings",
     "simulate_atmospheric",
     "simulate_seawater",
+    "steel_appearance",
     "tendencies",
 ]

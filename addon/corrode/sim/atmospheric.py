@@ -13,6 +13,8 @@ Call path: corrode.sim.simulate_atmospheric -> corrode._native.simulate_atmosphe
 
 import numbers
 
+import numpy as np
+
 from .. import _native
 from . import validation as check
 
@@ -21,8 +23,8 @@ ISO9224_STEEL_EXPONENT = 0.523  # ISO 9224 b of carbon steel
 
 TABLE3_CLASSES = ("very low", "low", "medium", "high", "very high")  # seed 001 Table 3
 ISO9223_CLASSES = ("C1", "C2", "C3", "C4", "C5", "CX")
-VERTEX_LAYERS = ("loss", "hole", "magnetite", "hematite", "goethite", "lepidocrocite", "maghemite",
-                 "porosity", "roughness", "age")
+VERTEX_LAYERS = ("loss", "hole", "magnetite", "hematite", "goethite", "lepidocrocite", "maghemite", "age",
+                 "color", "thickness", "front")
 MODES = ("uniform", "pitting")
 
 
@@ -133,9 +135,12 @@ def simulate_atmospheric(vertices, triangles, uvs, *, years, corrosivity="C3", t
         per vertex, float32 (N,), the mean over the texels of the vertex's triangles:
         "loss" (m), "hole" (hole share, 0..1), "magnetite", "hematite", "goethite",
         "lepidocrocite", "maghemite" (oxide shares of seed 001 Table 1, summing to 1 where
-        corroded), "porosity", "roughness", "age" (years since it corroded, -1 where clean);
-        "maps": the same channels per texel plus "coverage" (1 on the surface), float32
-            (resolution, resolution) arrays, row 0 at v = 0 (Blender's pixel order);
+        corroded), "age" (years since it corroded, -1 where clean); the look's state
+        (docs/look.md): "color" ((N, 3) linear, the rust's own colour), "thickness" (m of rust
+        layer), "front" (m along the surface to the rust's front, > 0 on rust);
+        "maps": per texel, float32 (resolution, resolution) arrays, row 0 at v = 0 (Blender's
+            pixel order): "loss", "hole", the oxides, "age", "front" (m, along the texels),
+            "through" (loss / thickness) and "coverage" (1 on the surface);
         "report": target_mass_g, lost_mass_g, area_m2, corroded_area_m2, hole_area_m2,
             galvanic_factor, is_protected, start_points, initial_start_points, holes, steps,
             texels, seam_links, overlapping_texels (UV overlaps, a warning), contact_faces,
@@ -178,6 +183,7 @@ def simulate_atmospheric(vertices, triangles, uvs, *, years, corrosivity="C3", t
     result = _native.simulate_atmospheric(v, t, uv, options, law, scratch, grease, partner_list,
                                           occluder_list, threads, progress)
     out = dict(result["vertex"])
+    out["color"] = np.stack([out.pop(f"color_{c}") for c in "rgb"], axis=1)
     out["maps"] = result["maps"]
     out["report"] = result["report"]
     return out

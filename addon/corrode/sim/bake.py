@@ -3,10 +3,9 @@
 One call writes, into one folder, the layers EXR (every layer given, one float channel each,
 channel names = attribute names without the rust_ prefix, ARCHITECTURE.md "Baked maps") and the
 PBR set a user exports: base colour, roughness, metallic, tangent-space normal, height, opacity,
-age, as EXR and/or 16-bit PNG, packing presets for game engines, and a JSON report. The rust
-boundary carries the procedural detail of seed 000 sect. 6 (noisy edges, a ridge just inside
-them, rugged scales, pits), drawn from the same numbers as the Corrode Rust material:
-BOUNDARY_DETAIL_DEFAULTS and boundary_detail() below are the one place those numbers live.
+age, as EXR and/or 16-bit PNG, packing presets for game engines, and a JSON report. The maps
+hold the look of docs/look.md: the native baker evaluates the node graph the Corrode Rust material
+draws (shaders/rust_look.json), so the detail it draws at physical lengths is in the maps too.
 
 Call path: corrode.sim.bake_maps -> corrode._native.bake_pbr (native/python/bind_bake.cpp)
 -> corrode::bake_pbr (native/core/bake/pbr_bake.h).
@@ -19,33 +18,11 @@ import numpy as np
 
 from .. import _native
 from . import validation as check
+from .look import look_settings
 
 FORMATS = ("exr", "png")
 PRESETS = ("gltf", "unreal", "unity")
 MAP_KINDS = ("base_color", "roughness", "metallic", "normal", "height", "opacity")
-
-# The boundary detail of seed 000 sect. 6 (docs/baking.md "Boundary detail"): the baker and the
-# Corrode Rust material read these same values. Lengths in metres (object units), scales in 1/m.
-BOUNDARY_DETAIL_DEFAULTS = {
-    "edge_noise": 0.5,         # A in [0, 1]: how far noise moves the boundary (0: plain interpolation)
-    "noise_scale": None,       # the Noise Texture's Scale; None: NOISE_SCALE_PER_DIAGONAL / bounding diagonal
-    "noise_detail": 3.0,       # the Noise Texture's Detail, [0, 15]
-    "noise_roughness": 0.55,   # the Noise Texture's Roughness, [0, 1]
-    "edge_band": 0.15,         # W in (0, 1]: width of the ridge inside the edge, in units of f
-    "edge_bump": 20e-6,        # H_e: height of that ridge
-    "scale_bump": 10e-6,       # H_s: amplitude of the rugged scales on rust
-    "scale_bump_scale": None,  # noise scale of the scales; None: SCALE_BUMP_SCALE_FACTOR x noise_scale
-    "pit_depth": 0.2e-3,       # depth at pit (or crack) = 1
-}
-NOISE_SCALE_PER_DIAGONAL = 25.0  # noise cells across the object's bounding-box diagonal
-SCALE_BUMP_SCALE_FACTOR = 4.0    # scales are finer than the edge's wiggles
-
-_DETAIL_RANGES = {
-    "edge_noise": (0.0, 1.0), "noise_scale": (0.0, 1e15), "noise_detail": (0.0, 15.0),
-    "noise_roughness": (0.0, 1.0), "edge_band": (0.0, 1.0), "edge_bump": (-1.0, 1.0),
-    "scale_bump": (-1.0, 1.0), "scale_bump_scale": (0.0, 1e15), "pit_depth": (0.0, 1.0),
-}
-
 
 def safe_file_name(name, fallback="object"):
     """`name` (an object name, say) as a file name: letters, digits, '.', '_' and '-' only, no
@@ -54,38 +31,6 @@ def safe_file_name(name, fallback="object"):
     text = re.sub(r"\.{2,}", "_", text)  # no '..' path steps
     text = re.sub(r"_{2,}", "_", text).strip("._-")[:100]
     return text or fallback
-
-
-def boundary_detail(detail=None, vertices=None):
-    """The boundary-detail settings in force for a mesh: BOUNDARY_DETAIL_DEFAULTS updated by
-    `detail` (a dict with some of its keys), the scales left at None derived from the bounding-box
-    diagonal of `vertices` ((N, 3), object space; 1 m when not given). Returns a dict of floats.
-    Raises ValueError for an unknown key or a value out of range."""
-    if detail is None:
-        detail = {}
-    if not isinstance(detail, dict):
-        raise ValueError(f"detail must be a dict of boundary-detail settings, got {type(detail).__name__}")
-    unknown = set(detail) - set(BOUNDARY_DETAIL_DEFAULTS)
-    if unknown:
-        raise ValueError(f"detail has unknown keys {sorted(unknown)}; known: {', '.join(BOUNDARY_DETAIL_DEFAULTS)}")
-    out = dict(BOUNDARY_DETAIL_DEFAULTS)
-    out.update(detail)
-    for key, (low, high) in _DETAIL_RANGES.items():
-        if out[key] is None and key in ("noise_scale", "scale_bump_scale"):
-            continue
-        out[key] = check.number(out[key], f"detail['{key}']", low=low, high=high,
-                                low_open=key in ("edge_band", "noise_scale", "scale_bump_scale"))
-    diagonal = 1.0
-    if vertices is not None:
-        v = np.asarray(vertices, dtype=np.float64)
-        diagonal = float(np.linalg.norm(v.max(axis=0) - v.min(axis=0))) if v.size else 0.0
-        if not diagonal > 0 or not np.isfinite(diagonal):
-            diagonal = 1.0
-    if out["noise_scale"] is None:
-        out["noise_scale"] = min(1e15, NOISE_SCALE_PER_DIAGONAL / diagonal)
-    if out["scale_bump_scale"] is None:
-        out["scale_bump_scale"] = min(1e15, SCALE_BUMP_SCALE_FACTOR * out["noise_scale"])
-    return out
 
 
 def _choices(value, allowed, name, allow_none=False):
@@ -130,6 +75,20 @@ def _split_layers(layers, vertex_count):
         if not isinstance(key, str):
             raise ValueError(f"layer names must be strings, got {key!r}")
         a = np.asarray(values)
+        channel = key[len("rust_"):] if key.startswith("rust_") else key
+        if channel == "color" and np.issubdtype(a.dtype, np.floating) and a.ndim in (2, 3) and a.shape[-1] in (3, 4) \
+                and (a.ndim == 3 or a.shape[0] == vertex_count):
+            # The rust's own colour, (N, 3) per vertex or (H, W, 3) per texel: three channels.
+            for i, c in enumerate("rgb"):
+                split = {f"color_{c}": a[..., i]}
+                sub_vertex, sub_texel = _split_layers(split, vertex_count)
+                per_vertex += sub_vertex
+                per_texel += sub_texel
+                seen.add(f"color_{c}")
+            continue
+        if channel == "color":
+            raise ValueError(f"layer '{key}' must be a float array of shape ({vertex_count}, 3) per vertex or "
+                             f"(height, width, 3) per texel, got {a.dtype} {a.shape}")
         if not np.issubdtype(a.dtype, np.floating) or not (a.shape == (vertex_count,) or a.ndim == 2):
             raise ValueError(f"layer '{key}' must be a float array of shape ({vertex_count},) per vertex or "
                              f"(height, width) per texel, got {a.dtype} {a.shape}")
@@ -138,7 +97,6 @@ def _split_layers(layers, vertex_count):
                              f"texels per side, got {a.shape}")
         if not np.isfinite(a).all():
             raise ValueError(f"layer '{key}' has non-finite values")
-        channel = key[len("rust_"):] if key.startswith("rust_") else key
         if not re.fullmatch(r"[A-Za-z0-9_]+", channel):
             raise ValueError(f"layer name '{key}' must be letters, digits and underscores")
         if channel in seen:
@@ -151,17 +109,21 @@ def _split_layers(layers, vertex_count):
 
 
 def bake_maps(vertices, triangles, uvs, layers, *, resolution=1024, margin=8, directory, name,
-              formats=("exr",), preset=None, corner_normals=None, corner_tangents=None, detail=None,
-              threads=None, progress=None):
+              formats=("exr",), preset=None, corner_normals=None, corner_tangents=None, look=None,
+              metres_per_unit=1.0, threads=None, progress=None):
     """Bakes `layers` into `directory`; returns {kind: path} of the files written.
 
-    vertices (N, 3) float and triangles (M, 3) int in object space (the boundary noise is drawn at
-        Object coordinates, like the material's). uvs: (M, 3, 2) float, one (u, v) per corner.
+    vertices (N, 3) float and triangles (M, 3) int in object space (the look's detail is drawn at
+        Object coordinates x metres_per_unit, like the material's). uvs: (M, 3, 2) float, one
+        (u, v) per corner.
     layers: dict name -> (N,) float per vertex, or (H, W) float per texel of the same UV layout at
         any resolution, row 0 at v = 0 (the maps of simulate_atmospheric); names with or without
-        "rust_" (magnetite, hematite, goethite, lepidocrocite, maghemite, deposit, pit, crack,
-        blister and loss in metres, hole, age; others go into the layers EXR only). A "coverage"
-        map only weights the resampling of the other maps.
+        "rust_": the look's state (docs/look.md): color ((N, 3) or (H, W, 3), the rust's own
+        linear colour), front and thickness (m), loss (m), through (per texel), hole, pit, crack,
+        blister (m), deposit, age; the constituents magnetite, hematite, goethite, lepidocrocite,
+        maghemite (the colour comes from them when none is given); others go into the layers
+        EXR only. What is left out is derived (core/bake/pbr_texels.h). A "coverage" map only
+        weights the resampling of the other maps.
     resolution: texels per side (int) or (width, height), 1..16384. margin: padding in texels.
     directory: an existing folder; every file goes there and nowhere else. name: the object's
         name, made safe for a file name (safe_file_name).
@@ -171,7 +133,8 @@ def bake_maps(vertices, triangles, uvs, layers, *, resolution=1024, margin=8, di
     corner_normals: (M, 3, 3) split normals per corner (None: smooth vertex normals);
         corner_tangents: (M, 3, 4) tangent xyz + bitangent sign per corner, Blender's MikkTSpace
         ones from Mesh.calc_tangents (None: derived from the UVs, MikkTSpace-like).
-    detail: boundary-detail settings, some keys of BOUNDARY_DETAIL_DEFAULTS (see boundary_detail).
+    look: the look's settings, some keys of corrode.sim.look.LOOK_DEFAULTS (steel, relief,
+        feature_scale, tone). metres_per_unit: object units to metres (the object's scale).
     threads: None = all cores. progress: callable(fraction, stage) -> bool|None; False cancels
         (raises corrode.sim.Cancelled; no file is written or replaced then).
 
@@ -200,7 +163,8 @@ def bake_maps(vertices, triangles, uvs, layers, *, resolution=1024, margin=8, di
     presets = _choices(preset, PRESETS, "preset", allow_none=True)
     normals = _corner_array(corner_normals, t.shape[0], 3, "corner_normals")
     tangents = _corner_array(corner_tangents, t.shape[0], 4, "corner_tangents")
-    settings = boundary_detail(detail, v)
+    settings = dict(look_settings(look))
+    settings["metres_per_unit"] = check.number(metres_per_unit, "metres_per_unit", low=1e-6, high=1e6)
     if not isinstance(directory, (str, os.PathLike)) or not os.path.isdir(directory):
         raise ValueError(f"directory {directory!r} is not an existing folder")
     threads = 0 if threads is None else check.integer(threads, "threads", low=1, high=1024)

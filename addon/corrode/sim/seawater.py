@@ -10,7 +10,7 @@ from . import validation as check
 from .tendencies import RUST_TYPES, weight_table
 
 
-def simulate_seawater(vertices, triangles, *, iterations=69, seed=0, currents=(), frequency=1.0,
+def simulate_seawater(vertices, triangles, *, iterations=69, years=5.0, seed=0, currents=(), frequency=1.0,
                       steady=None, weights=None, seeds=24, seed_quantile=0.5, lifespan=80,
                       spacing=None, feedback=0.003, feedback_radius=None, blister_scale=None,
                       torpid_steps=None, bud_steps=5, blister_lifespan=9, torpid_episodes=2, crack_lifespan=0,
@@ -23,7 +23,10 @@ def simulate_seawater(vertices, triangles, *, iterations=69, seed=0, currents=()
 
     Returns a dict: "magnetite", "hematite", "blister", "deposit", "pit", "crack" (float32 (N,)
     densities in [0, 1], 0 where clean), "blister_height" (metres along the normal), "age"
-    (iteration at which the vertex first rusted, -1 where clean), "history" (per iteration:
+    (iteration at which the vertex first rusted, -1 where clean), the look's state
+    (docs/look.md): "color" ((N, 3) linear, the rust's own colour), "thickness" (m of rust
+    layer), "front" (m along the surface to the rust's front, > 0 on rust), "loss" (m of steel
+    lost); "history" (per iteration:
     living_apices, torpid_apices, buds, rusted_nodes (iterations, 6), current), "graph_nodes",
     "spacing".
 
@@ -44,6 +47,8 @@ def simulate_seawater(vertices, triangles, *, iterations=69, seed=0, currents=()
         there (blister and deposit / pit / crack); the paper's rule is 1 for all three, which makes
         pits and cracks far from sparse (docs/seawater.md). seeds_by_position: draw the seeds by
         place in space rather than by node index, so two tessellations start alike.
+    years: how many years of immersion the run stands for (seed 000 counts iterations): the
+        look's ages, and the steel lost at 0.06 mm a year from when a vertex rusted.
     Other arguments as for compute_fields. Same seed, same result, on any thread count.
 
     An upper layer is bred at an oxide node when its tendency there stands out by more than 1.5
@@ -62,6 +67,7 @@ def simulate_seawater(vertices, triangles, *, iterations=69, seed=0, currents=()
             raise ValueError("steady needs at least one current")
     options = {
         "iterations": check.integer(iterations, "iterations", low=0, high=100000),
+        "years": check.number(years, "years", low=0, low_open=True, high=1000),
         "seed": check.integer(seed, "seed", low=0, high=2**64 - 1),
         "steps_per_current": steps,
         "steady_current": -1 if steady is None else steady,

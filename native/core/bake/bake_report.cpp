@@ -48,8 +48,7 @@ std::string list(const Items& items, Write write) {
 }  // namespace
 
 std::string bake_report_json(const PbrBakeRequest& request, const PbrBakeResult& result) {
-  const BoundaryDetailSettings& d = result.detail;
-  const AppearanceSettings& a = request.appearance;
+  const LookSettings& l = request.look;
   std::ostringstream out;
   out << "{\n";
   out << "  \"resolution\": [" << request.width << ", " << request.height << "],\n";
@@ -69,15 +68,10 @@ std::string bake_report_json(const PbrBakeRequest& request, const PbrBakeResult&
       << list(request.vertex_layers, [](const NamedField& f) { return quoted(f.name); }) << ", \"texel\": "
       << list(request.texel_layers, [](const TexelLayer& t) { return quoted(t.name); }) << "},\n";
   out << "  \"settings\": {\n";
-  out << "    \"detail\": {\"edge_noise\": " << number(d.edge_noise) << ", \"noise_scale\": " << number(d.noise_scale)
-      << ", \"noise_detail\": " << number(d.noise_detail) << ", \"noise_roughness\": " << number(d.noise_roughness)
-      << ", \"edge_band\": " << number(d.edge_band) << ", \"edge_bump\": " << number(d.edge_bump)
-      << ", \"scale_bump\": " << number(d.scale_bump) << ", \"scale_bump_scale\": " << number(d.scale_bump_scale)
-      << ", \"pit_depth\": " << number(d.pit_depth) << "},\n";
-  out << "    \"appearance\": {\"metal_roughness\": " << number(a.metal_roughness)
-      << ", \"rust_roughness_factor\": " << number(a.rust_roughness_factor)
-      << ", \"rust_porosity\": " << number(a.rust_porosity) << ", \"optical_density\": " << number(a.optical_density)
-      << "},\n";
+  out << "    \"look\": {\"steel\": " << quoted(std::string(steel_condition_name(l.steel)))
+      << ", \"relief\": " << number(l.relief) << ", \"feature_scale\": " << number(l.feature_scale)
+      << ", \"tone\": " << number(l.tone) << ", \"growth_exponent\": " << number(l.growth_exponent)
+      << ", \"metres_per_unit\": " << number(l.metres_per_unit) << "},\n";
   out << "    \"normal_map\": \"tangent space, +Y up (OpenGL)\",\n";
   out << "    \"tangents\": " << quoted(request.corner_tangents.empty() ? "derived" : "given") << ",\n";
   out << "    \"normals\": " << quoted(request.corner_normals.empty() ? "smooth" : "given") << "\n";

@@ -255,7 +255,7 @@ class PbrFiles {
   std::vector<std::pair<ListPlace, BakedFile>> listed_;
 };
 
-// The PBR set (detail, BRDF, normal, padding, EXR and PNG files, presets); every plane it makes
+// The PBR set (the look, normal, padding, EXR and PNG files, presets); every plane it makes
 // is freed on return. The base colour's files go first and its planes are given back, so that
 // the normal map is made on their pages (large_buffer::ReuseScope) rather than on fresh ones:
 // on a virtual machine a fresh page costs more than the texels written into it.
@@ -268,14 +268,14 @@ void write_pbr_set(BakeContext& context) {
   layers.texel_coverage = find_coverage(r.texel_layers);
   for (const TexelLayer& t : r.texel_layers)
     if (&t != layers.texel_coverage) layers.texel.push_back(t);
-  PbrTexels maps = evaluate_pbr_texels(context.mesh, context.coverage, geometry, layers, context.result.detail,
-                                       r.appearance, Progress::Span(context.progress, 0.12, 0.5, "boundary detail"));
+  PbrTexels maps = evaluate_pbr_texels(context.mesh, context.coverage, geometry, layers, r.look,
+                                       Progress::Span(context.progress, 0.12, 0.5, "look"));
   context.result.covered_texels = maps.covered_texels;
   context.result.rust_texels = maps.rust_texels;
   const double lo = maps.height_min, hi = maps.height_max;
   context.result.height_min = lo;
   context.result.height_max = hi;
-  context.clock.lap("detail+brdf");
+  context.clock.lap("look");
 
   const auto pad = [&](std::vector<FloatPlane*> planes) {
     tbb::parallel_for(std::size_t{0}, planes.size(), [&](std::size_t p) { apply_padding(context.plan, *planes[p]); });
@@ -357,7 +357,7 @@ PbrBakeResult bake_pbr(const SurfaceMesh& mesh, std::span<const float> uvs, cons
   const std::size_t layer_planes = r.vertex_layers.size() + r.texel_layers.size();
   check_bake_budget(r.width, r.height, std::max<std::size_t>(layer_planes, 13) + 2);
   PbrBakeResult result;
-  result.detail = resolve_boundary_detail(r.detail, mesh.bounding_diagonal());
+  check_look_settings(r.look);
   const std::filesystem::path folder(r.directory);
   PendingFiles pending;
   StageClock clock(result.stages);

@@ -2,7 +2,7 @@
 // every file in one folder, plus a JSON report.
 //
 //   rasterize the UV layout -> the layers image (plain interpolation, the "layers" EXR)
-//   -> boundary detail + BRDF per texel (pbr_texels.h) -> normal from height (height_to_normal.h)
+//   -> the look per texel (pbr_texels.h) -> normal from height (height_to_normal.h)
 //   -> margin padding of every map (margin_padding.h) -> EXR and PNG files, packing presets.
 //
 // Files are written under temporary names and renamed into place only once all of them are
@@ -16,8 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "core/appearance/rust_brdf.h"
-#include "core/bake/boundary_detail.h"
+#include "core/appearance/look_settings.h"
 #include "core/bake/channel_packing.h"
 #include "core/bake/layer_bake.h"
 #include "core/bake/texel_map_sampler.h"
@@ -33,8 +32,7 @@ struct PbrBakeRequest {
   std::span<const float> corner_tangents;  // M * 3 * 4 (xyz, bitangent sign), or empty: derived
   int width = 1024, height = 1024;         // texels
   int margin = 8;                          // padding in texels around UV islands
-  BoundaryDetailSettings detail;           // scales left at 0 are derived from the mesh's size
-  AppearanceSettings appearance;
+  LookSettings look;                       // the look's settings (steel, relief, feature scale, tone)
   std::string directory;                   // existing folder; every file goes here
   std::string name;                        // file name stem: letters, digits, '.', '_', '-'
   bool exr = true;                         // the layers EXR and the PBR set as EXR (+ age)
@@ -52,7 +50,7 @@ struct BakedFile {
 };
 
 struct BakeStage {
-  std::string name;  // rasterize, layers, detail+brdf, normal, padding, write exr, write png
+  std::string name;  // rasterize, layers, look, normal, padding, write exr, write png
   double seconds = 0;      // wall
   double cpu_seconds = 0;  // all threads of the process
 };
@@ -61,7 +59,6 @@ struct PbrBakeResult {
   std::vector<BakedFile> files;
   double height_min = 0, height_max = 0;  // metres over the islands: the PNG height's 0..1
   std::size_t covered_texels = 0, rust_texels = 0;
-  BoundaryDetailSettings detail;          // as resolved for this mesh
   std::vector<BakeStage> stages;          // time of each stage
 };
 

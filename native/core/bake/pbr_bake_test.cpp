@@ -92,7 +92,7 @@ TEST(PbrBake, RefusesBadRequestsBeforeWritingAnything) {
   bad([](PbrBakeRequest& r) { r.margin = -2; });
   bad([](PbrBakeRequest& r) { r.texel_layers[0].width = 7; });
   bad([](PbrBakeRequest& r) { r.vertex_layers.push_back(r.vertex_layers[0]); });
-  bad([](PbrBakeRequest& r) { r.detail.edge_noise = -1; });
+  bad([](PbrBakeRequest& r) { r.look.relief = -1; });
   EXPECT_TRUE(folder.files().empty());
 }
 

@@ -6,6 +6,9 @@
 #include <string>
 #include <string_view>
 
+#include "core/appearance/front_distance.h"
+#include "core/appearance/rust_look.h"
+#include "core/appearance/rust_state.h"
 #include "core/util/errors.h"
 #include "core/util/parallel.h"
 
@@ -13,55 +16,125 @@ namespace corrode {
 
 namespace {
 
-// Where one named layer comes from: a per-vertex field or a per-texel map (or neither).
-struct LayerSource {
+// Where one state layer comes from: a per-vertex field, a per-texel map, or nothing.
+struct Source {
   const float* vertex = nullptr;
   std::optional<TexelMapSampler> texel;
   bool present() const { return vertex || texel; }
 };
 
-// The layers layers_to_brdf reads, then those the height, opacity and age come from.
-constexpr std::size_t kBrdfLayerCount = kConstituentCount + 3;
-enum Extra : std::size_t { kBlister = kBrdfLayerCount, kLoss, kHole, kAge, kLayerSlots };
-
-std::string_view slot_name(std::size_t slot) {
-  static constexpr std::string_view extra[] = {"deposit", "pit", "crack", "blister", "loss", "hole", "age"};
-  return slot < kConstituentCount ? kConstituentNames[slot] : extra[slot - kConstituentCount];
-}
+// The look graph's per-point inputs the bake feeds, and the layer each reads.
+enum Slot { kColorR, kColorG, kColorB, kFront, kThickness, kLoss, kThrough, kPit, kCrack, kBlister, kDeposit, kSlots };
+constexpr std::array<std::string_view, kSlots> kSlotLayer = {"color_r", "color_g", "color_b", "front", "thickness", "loss",
+                                                             "through", "pit", "crack", "blister", "deposit"};
 
 }  // namespace
 
 PbrTexels evaluate_pbr_texels(const SurfaceMesh& mesh, const TexelCoverage& coverage, const TexelGeometry& geometry,
-                              const PbrLayers& layers, const BoundaryDetailSettings& detail,
-                              const AppearanceSettings& appearance, Progress::Span progress) {
+                              const PbrLayers& layers, const LookSettings& look, Progress::Span progress) {
+  check_look_settings(look);
   const int w = coverage.width, h = coverage.height;
   const std::size_t n = mesh.vertex_count();
-  std::array<LayerSource, kLayerSlots> source;
-  for (const NamedField& f : layers.vertex) {
-    if (f.values.size() != n) throw InvalidInput("layer '" + f.name + "' must have one value per vertex");
-    for (std::size_t s = 0; s < kLayerSlots; ++s)
-      if (f.name == slot_name(s)) source[s].vertex = f.values.data();
+  const auto vertex_layer = [&](std::string_view name) -> const float* {
+    for (const NamedField& f : layers.vertex)
+      if (f.name == name) {
+        if (f.values.size() != n) throw InvalidInput("layer '" + f.name + "' must have one value per vertex");
+        return f.values.data();
+      }
+    return nullptr;
+  };
+  const auto texel_layer = [&](std::string_view name) -> const TexelLayer* {
+    for (const TexelLayer& t : layers.texel)
+      if (t.name == name) return &t;
+    return nullptr;
+  };
+  std::array<Source, kSlots> source;
+  for (std::size_t s = 0; s < kSlots; ++s) {
+    if (const float* v = vertex_layer(kSlotLayer[s])) {
+      source[s].vertex = v;
+    } else if (const TexelLayer* t = texel_layer(kSlotLayer[s])) {
+      source[s].texel.emplace(*t, layers.texel_coverage, w, h);
+    }
   }
-  std::vector<TexelMapSampler> texel_samplers;  // every texel layer, for the rust test
-  texel_samplers.reserve(layers.texel.size());
-  for (const TexelLayer& t : layers.texel) {
-    texel_samplers.emplace_back(t, layers.texel_coverage, w, h);
-    for (std::size_t s = 0; s < kLayerSlots; ++s)
-      if (t.name == slot_name(s)) source[s].texel.emplace(t, layers.texel_coverage, w, h);
+  // Holes: the share of metal eaten through where given, else the hole layer (a per-vertex hole
+  // share opens at 0.5 and is made ragged by noise; a per-texel map is its own edge).
+  bool through_from_texels = source[kThrough].texel.has_value();
+  if (!source[kThrough].present()) {
+    if (const float* v = vertex_layer("hole")) {
+      source[kThrough].vertex = v;
+    } else if (const TexelLayer* t = texel_layer("hole")) {
+      source[kThrough].texel.emplace(*t, layers.texel_coverage, w, h);
+      through_from_texels = true;
+    }
   }
-  const bool vertex_age = source[kAge].vertex != nullptr, texel_age = source[kAge].texel.has_value();
+  std::vector<TexelMapSampler> texel_samplers;  // every texel layer, to tell rust where no front is given
+  for (const TexelLayer& t : layers.texel) texel_samplers.emplace_back(t, layers.texel_coverage, w, h);
+  const float* vertex_age = vertex_layer("age");
+  const TexelLayer* texel_age_layer = texel_layer("age");
+  std::optional<TexelMapSampler> texel_age;
+  if (!vertex_age && texel_age_layer) texel_age.emplace(*texel_age_layer, layers.texel_coverage, w, h);
 
-  // Rusted corners (seed 000 sect. 6: the rust constituent is determined on the triangle's vertices).
+  // What per-vertex state is left out, derived from the layers (see the header).
   std::vector<std::uint8_t> rusted(n, 0);
   if (vertex_age) {
-    for (std::size_t v = 0; v < n; ++v) rusted[v] = source[kAge].vertex[v] >= 0;
+    for (std::size_t v = 0; v < n; ++v) rusted[v] = vertex_age[v] >= 0;
   } else {
     for (const NamedField& f : layers.vertex)
       for (std::size_t v = 0; v < n; ++v) rusted[v] = rusted[v] || f.values[v] > 0;
   }
-  const bool vertex_sources = !layers.vertex.empty();
-  const bool interior_noise = interior_needs_edge_noise(detail) && detail.edge_noise > 0;
-  const NoiseTextureSettings edge_noise = edge_noise_texture(detail), scale_noise = scale_noise_texture(detail);
+  std::array<const float*, kConstituentCount> phases{};
+  std::array<std::optional<TexelMapSampler>, kConstituentCount> texel_phases;
+  bool any_phase = false;
+  for (std::size_t c = 0; c < kConstituentCount; ++c) {
+    phases[c] = vertex_layer(kConstituentNames[c]);
+    if (!phases[c])
+      if (const TexelLayer* t = texel_layer(kConstituentNames[c])) texel_phases[c].emplace(*t, layers.texel_coverage, w, h);
+    any_phase = any_phase || phases[c] || texel_phases[c];
+  }
+  const bool vertex_state = !layers.vertex.empty();
+  std::vector<float> derived_front, derived_color[3], derived_thickness;
+  if (vertex_state && !source[kFront].present()) {
+    derived_front = signed_front_distance(n, rusted, kFrontDistanceCap, [&](std::size_t i, auto&& f) {
+      for (const std::uint32_t j : mesh.vertex_neighbours(i)) f(j, length(mesh.position(j) - mesh.position(i)) * look.metres_per_unit);
+    });
+    source[kFront].vertex = derived_front.data();
+  }
+  const auto vertex_shares = [&](std::size_t v) {
+    PhaseShares shares{};
+    for (std::size_t c = 0; c < kConstituentCount; ++c) shares[c] = phases[c] ? phases[c][v] : 0.0;
+    return shares;
+  };
+  if (vertex_state && !source[kColorR].present() && !texel_phases[0] && !texel_phases[1]) {
+    for (auto& plane : derived_color) plane.resize(n);
+    for (std::size_t v = 0; v < n; ++v) {
+      const LinearRgb c = rust_color(vertex_shares(v), {3.0, 0.0, 0.0});
+      derived_color[0][v] = static_cast<float>(c.r), derived_color[1][v] = static_cast<float>(c.g);
+      derived_color[2][v] = static_cast<float>(c.b);
+    }
+    for (int c = 0; c < 3; ++c) source[kColorR + c].vertex = derived_color[c].data();
+  }
+  const float* vertex_loss = source[kLoss].vertex;
+  if (vertex_state && !source[kThickness].present() && !source[kLoss].texel) {
+    derived_thickness.resize(n);
+    for (std::size_t v = 0; v < n; ++v) {
+      const PhaseShares shares = vertex_shares(v);
+      double density = 0;
+      for (double s : shares) density += s;
+      derived_thickness[v] = static_cast<float>(vertex_loss ? vertex_loss[v] * rust_expansion(shares)
+                                                            : 1e-4 * std::min(1.0, density));
+    }
+    source[kThickness].vertex = derived_thickness.data();
+  }
+
+  const LookGraph& graph = rust_look_graph();
+  const std::size_t position_input = graph.input("Position");
+  std::array<std::size_t, kSlots> slot_input{};
+  const std::array<std::string_view, kSlots> slot_name = {"Rust Color", "Rust Color", "Rust Color", "Front", "Thickness",
+                                                         "Loss", "Through", "Pit", "Crack", "Blister", "Deposit"};
+  for (std::size_t s = 0; s < kSlots; ++s) slot_input[s] = graph.input(slot_name[s]);
+  const std::size_t out_color = graph.output("Base Color"), out_roughness = graph.output("Roughness"),
+                    out_metallic = graph.output("Metallic"), out_height = graph.output("Height"),
+                    out_alpha = graph.output("Alpha"), out_rust = graph.output("Rust");
 
   const std::size_t texels = coverage.triangle.size();
   PbrTexels out;
@@ -69,8 +142,6 @@ PbrTexels evaluate_pbr_texels(const SurfaceMesh& mesh, const TexelCoverage& cove
                             &out.height, &out.opacity, &out.age, &out.rust})
     plane->resize(texels);  // every texel is written below
   out.has_age = vertex_age || texel_age;
-  // Per row, merged in row order afterwards: the counts and the height range without another
-  // pass over every texel.
   struct RowTotals {
     std::size_t covered = 0, rust = 0;
     double height_min = std::numeric_limits<double>::infinity(), height_max = -std::numeric_limits<double>::infinity();
@@ -79,96 +150,125 @@ PbrTexels evaluate_pbr_texels(const SurfaceMesh& mesh, const TexelCoverage& cove
 
   parallel_for_reporting(static_cast<std::size_t>(h), progress, [&](std::size_t row) {
     const int y = static_cast<int>(row);
-    std::array<std::vector<float>, kLayerSlots> value;
-    for (std::size_t s = 0; s < kLayerSlots; ++s)
-      if (source[s].present()) value[s].assign(static_cast<std::size_t>(w), 0.f);
-    std::vector<double> bump(static_cast<std::size_t>(w), 0.0);
-    NoiseTexture edge_texture(edge_noise), scale_texture(scale_noise);  // along the row: cached cells
+    const std::size_t base = static_cast<std::size_t>(y) * w;
+    std::vector<int> columns;  // covered texels of the row
     for (int x = 0; x < w; ++x) {
-      const std::size_t i = static_cast<std::size_t>(y) * w + x;
-      const std::int32_t t = coverage.triangle[i];
-      out.rust[i] = 0.f;
-      if (t < 0) continue;
-      const float* bary = &coverage.barycentric[3 * i];
-      const Triangle& tri = mesh.triangle(static_cast<std::size_t>(t));
-      std::optional<Vec3> position;
-      const auto at = [&] {
-        if (!position) position = geometry.position(t, bary);
-        return *position;
-      };
-      // The vertices' boundary: coverage by rusted corners, perturbed by noise (f > 0: rust).
-      bool vertex_rust = false;
-      double f = 0, c = 0;
-      if (vertex_sources) {
-        for (std::size_t k = 0; k < 3; ++k) c += rusted[tri[k]] ? bary[k] : 0.f;
-        if (c > 0) {
-          const bool needs_noise = detail.edge_noise > 0 && (c < 1 || interior_noise);
-          f = needs_noise ? boundary_value(c, edge_texture.fac(at()), detail.edge_noise)
-                          : boundary_value(c, 0.5, detail.edge_noise);
-          vertex_rust = f > 0;
-        }
-      }
-      bool texel_rust = false;
-      for (std::size_t s = 0; s < kLayerSlots; ++s) {
-        if (!source[s].present()) continue;
-        if (source[s].vertex) {
-          double sum = 0;
-          if (vertex_rust)
-            for (std::size_t k = 0; k < 3; ++k)
-              if (rusted[tri[k]]) sum += static_cast<double>(bary[k]) * source[s].vertex[tri[k]];
-          value[s][static_cast<std::size_t>(x)] = vertex_rust ? static_cast<float>(sum / c) : (s == kAge ? -1.f : 0.f);
-        } else {
-          value[s][static_cast<std::size_t>(x)] = source[s].texel->at(x, y);
-        }
-      }
-      if (texel_age) {
-        texel_rust = value[kAge][static_cast<std::size_t>(x)] >= 0;
-      } else {
-        for (const TexelMapSampler& sampler : texel_samplers)
-          if (sampler.at(x, y) > 0) {
-            texel_rust = true;
-            break;
-          }
-      }
-      const bool rust = vertex_rust || texel_rust;
-      if (!rust)  // bare metal: no layer at all, whatever a resampled map blends in at its edge
-        for (std::size_t s = 0; s < kLayerSlots; ++s)
-          if (source[s].texel) value[s][static_cast<std::size_t>(x)] = s == kAge ? -1.f : 0.f;
-      double b = vertex_rust ? edge_bump_height(f, detail) : 0.0;
-      if (rust && detail.scale_bump != 0) b += detail.scale_bump * (scale_texture.fac(at()) - 0.5);
-      bump[static_cast<std::size_t>(x)] = b;
-      out.rust[i] = rust ? 1.f : 0.f;
-    }
-    // Texels as the "vertices" of layers_to_brdf.
-    RustLayers brdf_layers;
-    for (std::size_t s = 0; s < kConstituentCount; ++s) brdf_layers.constituent[s] = value[s];
-    brdf_layers.deposit = value[kConstituentCount];
-    brdf_layers.pit = value[kConstituentCount + 1];
-    brdf_layers.crack = value[kConstituentCount + 2];
-    const BrdfParameters brdf = layers_to_brdf(brdf_layers, static_cast<std::size_t>(w), appearance);
-    const auto get = [&](std::size_t s, int x) {
-      return value[s].empty() ? 0.0 : static_cast<double>(value[s][static_cast<std::size_t>(x)]);
-    };
-    for (int x = 0; x < w; ++x) {
-      const std::size_t i = static_cast<std::size_t>(y) * w + x;
-      if (coverage.triangle[i] < 0) {  // off the islands: 0, age -1 (until the margin padding)
-        for (FloatPlane* plane : {&out.base_color[0], &out.base_color[1], &out.base_color[2], &out.roughness,
-                                  &out.metallic, &out.height, &out.opacity})
-          (*plane)[i] = 0.f;
-        out.age[i] = -1.f;
+      const std::size_t i = base + x;
+      if (coverage.triangle[i] >= 0) {
+        columns.push_back(x);
         continue;
       }
-      const std::size_t xs = static_cast<std::size_t>(x);
-      for (std::size_t k = 0; k < 3; ++k) out.base_color[k][i] = brdf.color[3 * xs + k];
-      out.roughness[i] = brdf.roughness[xs];
-      out.metallic[i] = brdf.metallic[xs];
-      const double pit = std::max(std::clamp(get(kConstituentCount + 1, x), 0.0, 1.0),
-                                  std::clamp(get(kConstituentCount + 2, x), 0.0, 1.0));
-      out.height[i] = static_cast<float>(get(kBlister, x) - get(kLoss, x) - detail.pit_depth * pit + bump[xs]);
-      const double hole = std::clamp(get(kHole, x), 0.0, 1.0);
-      out.opacity[i] = hole >= 0.5 ? 0.f : static_cast<float>(1.0 - hole);
-      out.age[i] = out.has_age && out.rust[i] > 0 ? static_cast<float>(get(kAge, x)) : -1.f;
-      RowTotals& totals = row_totals[row];
+      for (FloatPlane* plane : {&out.base_color[0], &out.base_color[1], &out.base_color[2], &out.roughness,
+                                &out.metallic, &out.height, &out.opacity, &out.rust})
+        (*plane)[i] = 0.f;
+      out.age[i] = -1.f;
+    }
+    const std::size_t m = columns.size();
+    if (m == 0) return;
+    std::array<std::vector<float>, 3> position;
+    for (auto& p : position) p.resize(m);
+    std::array<std::vector<float>, kSlots> value;
+    for (std::size_t s = 0; s < kSlots; ++s)
+      if (source[s].present() || (s == kFront && !texel_samplers.empty())) value[s].resize(m);
+    const bool texel_color = !source[kColorR].present(), texel_thickness = !source[kThickness].present();
+    if (texel_color)
+      for (int c = 0; c < 3; ++c) value[kColorR + c].resize(m);
+    if (texel_thickness) value[kThickness].resize(m);
+    std::vector<float> age(m, -1.f);
+    for (std::size_t k = 0; k < m; ++k) {
+      const int x = columns[k];
+      const std::size_t i = base + x;
+      const std::int32_t t = coverage.triangle[i];
+      const float* bary = &coverage.barycentric[3 * i];
+      const Triangle& tri = mesh.triangle(static_cast<std::size_t>(t));
+      const Vec3 p = geometry.position(t, bary) * look.metres_per_unit;
+      position[0][k] = static_cast<float>(p.x), position[1][k] = static_cast<float>(p.y), position[2][k] = static_cast<float>(p.z);
+      for (std::size_t s = 0; s < kSlots; ++s) {
+        if (source[s].vertex) {
+          const float* v = source[s].vertex;
+          value[s][k] = bary[0] * v[tri[0]] + bary[1] * v[tri[1]] + bary[2] * v[tri[2]];
+        } else if (source[s].texel) {
+          value[s][k] = source[s].texel->at(x, y);
+        }
+      }
+      if (texel_color || texel_thickness) {  // from the constituents of the texel maps
+        PhaseShares shares{};
+        double density = 0;
+        for (std::size_t c = 0; c < kConstituentCount; ++c) {
+          shares[c] = texel_phases[c] ? texel_phases[c]->at(x, y) : 0.0;
+          density += shares[c];
+        }
+        if (texel_color) {
+          // A texel's age is the years since it rusted (the atmospheric maps'); up, the object's +Z.
+          const double years = texel_age ? std::max(0.0f, texel_age->at(x, y)) : 3.0;
+          const LinearRgb c = rust_color(shares, {years, geometry.frame(t, bary).normal.z, 0.0});
+          value[kColorR][k] = static_cast<float>(c.r), value[kColorG][k] = static_cast<float>(c.g);
+          value[kColorB][k] = static_cast<float>(c.b);
+        }
+        if (texel_thickness)
+          value[kThickness][k] = static_cast<float>(source[kLoss].present() ? value[kLoss][k] * rust_expansion(shares)
+                                                                            : 1e-4 * std::min(1.0, density));
+      }
+      if (!source[kFront].present() && !texel_samplers.empty()) {
+        // Texel maps without a front: rusted (age >= 0, or without an age any layer > 0) or not.
+        bool rusted_texel = false;
+        if (texel_age) {
+          rusted_texel = texel_age->at(x, y) >= 0;
+        } else {
+          for (const TexelMapSampler& sampler : texel_samplers) rusted_texel = rusted_texel || sampler.at(x, y) > 0;
+        }
+        value[kFront][k] = rusted_texel ? static_cast<float>(kFrontDistanceCap) : -static_cast<float>(kFrontDistanceCap);
+      }
+      if (vertex_age) {  // the mean age of the rusted corners
+        double sum = 0, weight = 0;
+        for (int c = 0; c < 3; ++c)
+          if (rusted[tri[c]]) sum += bary[c] * vertex_age[tri[c]], weight += bary[c];
+        age[k] = weight > 0 ? static_cast<float>(sum / weight) : -1.f;
+      } else if (texel_age) {
+        age[k] = texel_age->at(x, y);
+      }
+    }
+    if (!any_phase && texel_color) {
+      // Nothing says what the rust is made of: fresh rust's colour (the run's own is not known).
+      const LinearRgb c = rust_color({}, {0.0, 0.0, 0.0});
+      std::fill(value[kColorR].begin(), value[kColorR].end(), static_cast<float>(c.r));
+      std::fill(value[kColorG].begin(), value[kColorG].end(), static_cast<float>(c.g));
+      std::fill(value[kColorB].begin(), value[kColorB].end(), static_cast<float>(c.b));
+    }
+
+    LookEvaluator evaluator(graph);
+    apply_look_settings(evaluator, graph, look);
+    evaluator.set_uniform(graph.input("Time"), 1e30f);  // the end state
+    evaluator.set_uniform(graph.input("Through Threshold"), through_from_texels ? 0.985f : 0.5f);
+    evaluator.set_uniform(graph.input("Through Noise"), through_from_texels ? 0.03f : 0.3f);
+    evaluator.set_varying(position_input, position[0].data(), position[1].data(), position[2].data());
+    if (!value[kColorR].empty())
+      evaluator.set_varying(slot_input[kColorR], value[kColorR].data(), value[kColorG].data(), value[kColorB].data());
+    for (std::size_t s = kFront; s < kSlots; ++s)
+      if (!value[s].empty()) evaluator.set_varying(slot_input[s], value[s].data());
+    std::array<std::vector<float>, 3> color;
+    for (auto& c : color) c.resize(m);
+    std::vector<float> roughness(m), metallic(m), height(m), alpha(m), rust(m);
+    evaluator.bind_output(out_color, color[0].data(), color[1].data(), color[2].data());
+    evaluator.bind_output(out_roughness, roughness.data());
+    evaluator.bind_output(out_metallic, metallic.data());
+    evaluator.bind_output(out_height, height.data());
+    evaluator.bind_output(out_alpha, alpha.data());
+    evaluator.bind_output(out_rust, rust.data());
+    evaluator.run(m);
+
+    RowTotals& totals = row_totals[row];
+    // The normal map's slopes are taken in object space (TexelGeometry): heights in object units.
+    const float to_object_units = static_cast<float>(1.0 / look.metres_per_unit);
+    for (std::size_t k = 0; k < m; ++k) {
+      const std::size_t i = base + columns[k];
+      for (int c = 0; c < 3; ++c) out.base_color[c][i] = color[c][k];
+      out.roughness[i] = roughness[k];
+      out.metallic[i] = metallic[k];
+      out.height[i] = height[k] * to_object_units;
+      out.opacity[i] = alpha[k];
+      out.rust[i] = rust[k] > 0.5f ? 1.f : 0.f;
+      out.age[i] = out.has_age && out.rust[i] > 0 ? age[k] : -1.f;
       ++totals.covered;
       totals.rust += out.rust[i] > 0;
       totals.height_min = std::min(totals.height_min, static_cast<double>(out.height[i]));

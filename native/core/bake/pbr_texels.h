@@ -1,21 +1,22 @@
-// The PBR values of every covered texel from the rust layers (the "detail + BRDF" stage of a
-// bake): the boundary detail of seed 000 sect. 6 (boundary_detail.h) decides rust or bare metal
-// and gives the layers and bumps, layers_to_brdf (core/appearance/rust_brdf.h) turns layers into
-// colour, roughness and metallic with texels taken as its "vertices".
+// The PBR values of every covered texel from the rust's state (the "look" stage of a bake): the
+// state is read at the texel (per-vertex layers interpolated across the triangle as Blender
+// interpolates attributes, per-texel maps resampled), and the look's node graph
+// (core/appearance/rust_look.h) turns it into base colour, roughness, metallic, height and
+// opacity, drawing the same detail the Corrode Rust material draws (docs/look.md).
 //
-// Layers come per vertex (interpolated with the boundary rules) or per texel (resampled, no
-// boundary noise: the map already has its own edges). A vertex counts as rusted when its "age"
-// is >= 0, or, without a per-vertex age, when any of its per-vertex layers is > 0; a texel of
-// the per-texel maps likewise by their "age", or any of them > 0. A bake texel is rust when
-// either says so. Per-vertex layers are 0 where the vertices' boundary says bare metal, every
-// layer is 0 (age -1) on a bare-metal texel.
+// State layers, by name (without "rust_"): color_r, color_g, color_b (the rust's own colour),
+// front (m), thickness (m), loss (m), through (per texel: the share of the metal eaten through),
+// hole (the hole share: per vertex, or per texel when no "through" is given), pit, crack,
+// blister (m), deposit, age; the constituents (magnetite, ...) when no colour is given. What a
+// caller leaves out is derived: rusted vertices are those with age >= 0 (without an age, any
+// layer > 0); the front from them along the mesh's edges; the colour from the constituents; the
+// thickness from the loss and the constituents (or 0.1 mm at full oxide density).
 #pragma once
 
 #include <array>
 #include <vector>
 
-#include "core/appearance/rust_brdf.h"
-#include "core/bake/boundary_detail.h"
+#include "core/appearance/look_settings.h"
 #include "core/bake/float_plane.h"
 #include "core/bake/layer_bake.h"
 #include "core/bake/texel_geometry.h"
@@ -28,8 +29,8 @@ namespace corrode {
 struct PbrTexels {
   std::array<FloatPlane, 3> base_color;  // linear RGB
   FloatPlane roughness, metallic;
-  FloatPlane height;   // metres along the normal
-  FloatPlane opacity;  // 1 metal, 0 rusted through (hole >= 0.5)
+  FloatPlane height;   // along the normal from the original surface, in object units (metres / metres_per_unit)
+  FloatPlane opacity;  // 1 metal, 0 rusted through
   FloatPlane age;      // years (or iterations) of the rust, -1 on bare metal
   FloatPlane rust;     // 1 rust, 0 bare metal
   bool has_age = false;        // an "age" layer was given
@@ -43,10 +44,8 @@ struct PbrLayers {
   const TexelLayer* texel_coverage = nullptr;  // optional weights of the texel maps' bilinear taps
 };
 
-// `detail` must be resolved (resolve_boundary_detail). Values off the islands: 0, age -1.
-// Parallel over rows, the same on any thread count.
+// Values off the islands: 0, age -1. Parallel over rows, the same on any thread count.
 PbrTexels evaluate_pbr_texels(const SurfaceMesh& mesh, const TexelCoverage& coverage, const TexelGeometry& geometry,
-                              const PbrLayers& layers, const BoundaryDetailSettings& detail,
-                              const AppearanceSettings& appearance, Progress::Span progress);
+                              const PbrLayers& layers, const LookSettings& look, Progress::Span progress);
 
 }  // namespace corrode

@@ -9,6 +9,8 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "core/appearance/front_distance.h"
+#include "core/appearance/vertex_state.h"
 #include "core/atmospheric/simulation/rust_constituents.h"
 #include "core/atmospheric/starting/start_points.h"
 #include "core/atmospheric/surface/texel_surface.h"
@@ -23,21 +25,15 @@ namespace corrode {
 namespace {
 
 // Channels of the maps, in order; the vertex attributes are the same but "coverage".
-const std::vector<std::string> kChannels = {"loss",          "hole",      "magnetite", "hematite",
-                                            "goethite",      "lepidocrocite", "maghemite", "porosity",
-                                            "roughness",     "age",       "coverage"};
-enum Channel { kLoss, kHole, kOxide0, kPorosity = kOxide0 + 5, kRoughness, kAge, kCoverage, kChannelCount };
+const std::vector<std::string> kChannels = {"loss",      "hole", "magnetite", "hematite", "goethite", "lepidocrocite",
+                                            "maghemite", "age",  "front",     "through",  "coverage"};
+enum Channel { kLoss, kHole, kOxide0, kAge = kOxide0 + 5, kFront, kThrough, kCoverage, kChannelCount };
 
 void validate(const AtmosphericSettings& s) {
   const auto require = [](bool ok, const std::string& what) {
     if (!ok) throw InvalidInput(what);
   };
   require(s.resolution >= 8 && s.resolution <= 16384, "resolution must be in [8, 16384]");
-  require(std::isfinite(s.porosity) && s.porosity >= 0 && s.porosity <= 1, "porosity must be in [0, 1]");
-  require(std::isfinite(s.metal_roughness) && s.metal_roughness >= 0 && s.metal_roughness <= 1,
-          "metal roughness must be in [0, 1]");
-  require(std::isfinite(s.roughness_factor) && s.roughness_factor >= 1 && s.roughness_factor <= 100,
-          "roughness factor must be in [1, 100]");
   // The walk takes galvanic factors up to 1e4 (corrosion_walk.cpp): a larger clamp would fail
   // there, after the contact search, only when a small part touches a huge nobler one.
   require(s.galvanic.max_factor >= 1 && s.galvanic.max_factor <= 1e4, "max galvanic factor must be in [1, 1e4]");
@@ -103,7 +99,25 @@ AtmosphericResult simulate_atmospheric(const SurfaceMesh& mesh, std::span<const 
   std::vector<double> weights = start_point_weights(mesh, factors);
   if (contact.is_protected) std::fill(weights.begin(), weights.end(), 0.0);  // the nobler metal: p_i = 0
   const StartPointSampler sampler(std::move(weights));
-  WalkResult w = run_corrosion_walk(surface, sampler, s.law, walk, span(progress, 0.4, 0.95, "random walk"));
+  WalkResult w = run_corrosion_walk(surface, sampler, s.law, walk, span(progress, 0.4, 0.93, "random walk"));
+  const std::size_t count = surface.count();
+  // The rust's front along the texels, while their links are still there (docs/look.md).
+  std::vector<float> texel_front;
+  {
+    Progress::Span front_span = span(progress, 0.93, 0.95, "front");
+    std::vector<std::uint8_t> rusted(count);
+    for (std::size_t k = 0; k < count; ++k) rusted[k] = w.state[k] != TexelState::Clean;
+    const auto centre = [&](std::size_t k) {
+      const Triangle& tri = mesh.triangle(surface.triangle(k));
+      const float* b = surface.barycentric(k);
+      return mesh.position(tri[0]) * b[0] + mesh.position(tri[1]) * b[1] + mesh.position(tri[2]) * b[2];
+    };
+    texel_front = signed_front_distance(count, rusted, kFrontDistanceCap, [&](std::size_t i, auto&& f) {
+      const Vec3 p = centre(i);
+      surface.for_each_neighbour(i, [&](std::uint32_t j) { f(j, length(centre(j) - p)); });
+    });
+    front_span.report(1.0);
+  }
   // What only the walk needed goes before the maps come, and the maps come in two rounds, the
   // walk's per-texel doubles freed in between, so the run's peak stays near that of the maps.
   surface.release_walk_structures();
@@ -119,7 +133,6 @@ AtmosphericResult simulate_atmospheric(const SurfaceMesh& mesh, std::span<const 
   maps.height = surface.height();
   maps.channel_names = kChannels;
   const std::size_t image_size = static_cast<std::size_t>(maps.width) * static_cast<std::size_t>(maps.height);
-  const std::size_t count = surface.count();
   maps.channels.resize(kChannelCount);
   const auto allocate = [&](std::initializer_list<int> channels) {
     for (const int c : channels) maps.channels[static_cast<std::size_t>(c)].assign(image_size, 0.f);
@@ -129,14 +142,15 @@ AtmosphericResult simulate_atmospheric(const SurfaceMesh& mesh, std::span<const 
       for (std::size_t k = range.begin(); k != range.end(); ++k) f(k, surface.image_index(k));
     });
   };
-  allocate({kLoss, kOxide0, kOxide0 + 1, kOxide0 + 2, kOxide0 + 3, kOxide0 + 4, kAge});
+  allocate({kLoss, kOxide0, kOxide0 + 1, kOxide0 + 2, kOxide0 + 3, kOxide0 + 4, kAge, kThrough});
   each_texel([&](std::size_t k, std::size_t i) {
     maps.channels[kAge][i] = -1.f;
     if (w.state[k] == TexelState::Clean) return;
     const double age = std::max(0.0, s.years - w.corroded_years[k]);
     const double depth_share = w.loss[k] / s.thickness;
-    const auto oxide = rust_constituents(age, depth_share, hash_combine(s.seed, 0x0c1e, k));
+    const auto oxide = rust_constituents(age, depth_share);
     maps.channels[kLoss][i] = static_cast<float>(w.loss[k]);
+    maps.channels[kThrough][i] = static_cast<float>(std::min(1.0, depth_share));
     for (std::size_t c = 0; c < oxide.size(); ++c) maps.channels[kOxide0 + c][i] = oxide[c];
     maps.channels[kAge][i] = static_cast<float>(age);
   });
@@ -153,24 +167,21 @@ AtmosphericResult simulate_atmospheric(const SurfaceMesh& mesh, std::span<const 
   release_storage(w.loss);
   release_storage(w.corroded_years);
   // Then what the state alone makes.
-  allocate({kHole, kPorosity, kRoughness, kCoverage});
+  allocate({kHole, kFront, kCoverage});
   each_texel([&](std::size_t k, std::size_t i) {
     maps.channels[kCoverage][i] = 1.f;
-    maps.channels[kRoughness][i] = static_cast<float>(s.metal_roughness);
+    maps.channels[kFront][i] = texel_front[k];
     if (w.state[k] == TexelState::Clean) return;
-    Random jitter(hash_combine(s.seed, 0x0c1e, k), 0x0c1f);
     maps.channels[kHole][i] = w.state[k] == TexelState::Hole ? 1.f : 0.f;
-    maps.channels[kPorosity][i] = static_cast<float>(std::clamp(s.porosity * (0.9 + 0.2 * jitter.uniform()), 0.0, 1.0));
-    maps.channels[kRoughness][i] = static_cast<float>(
-        std::min(1.0, s.metal_roughness * s.roughness_factor * (0.85 + 0.3 * jitter.uniform())));
   });
+  release_storage(texel_front);
   out_span.report(0.5);
 
   // Per vertex: each texel splats onto its triangle's corners by its barycentric weight x area.
   // Age is averaged over corroded texels only, and kept where most of the neighbourhood is rust.
   const std::size_t n = mesh.vertex_count();
   std::vector<double> weight(n, 0.0), rusted_weight(n, 0.0);
-  std::vector<std::vector<double>> sum(kCoverage, std::vector<double>(n, 0.0));
+  std::vector<std::vector<double>> sum(kAge + 1, std::vector<double>(n, 0.0));
   for (std::size_t k = 0; k < surface.count(); ++k) {
     const std::size_t i = surface.image_index(k);
     const Triangle& tri = mesh.triangle(surface.triangle(k));
@@ -204,17 +215,37 @@ AtmosphericResult simulate_atmospheric(const SurfaceMesh& mesh, std::span<const 
       }
     }
   }
-  result.vertex_names.assign(kChannels.begin(), kChannels.end() - 1);
-  result.vertex_values.assign(kCoverage, std::vector<float>(n, 0.f));
+  result.vertex_names.assign(kChannels.begin(), kChannels.begin() + kAge + 1);
+  result.vertex_values.assign(kAge + 1, std::vector<float>(n, 0.f));
   for (std::size_t v = 0; v < n; ++v) {
     if (weight[v] <= 0) {  // a vertex of triangles too small for the map: clean metal
-      result.vertex_values[kRoughness][v] = static_cast<float>(s.metal_roughness);
       result.vertex_values[kAge][v] = -1.f;
       continue;
     }
     for (int ch = 0; ch < kAge; ++ch) result.vertex_values[ch][v] = static_cast<float>(sum[ch][v] / weight[v]);
     result.vertex_values[kAge][v] =
         rusted_weight[v] >= 0.5 * weight[v] ? static_cast<float>(sum[kAge][v] / rusted_weight[v]) : -1.f;
+  }
+  // What the look reads at the vertices: the rust's colour, its layer and its front.
+  {
+    std::vector<std::uint8_t> rusted(n);
+    std::vector<PhaseShares> shares(n);
+    for (std::size_t v = 0; v < n; ++v) {
+      rusted[v] = result.vertex_values[kAge][v] >= 0;
+      for (std::size_t c = 0; c < kConstituentCount; ++c) shares[v][c] = result.vertex_values[kOxide0 + c][v];
+    }
+    const VertexRustInput input{rusted, shares, result.vertex_values[kAge], result.vertex_values[kLoss], 0.0, s.up};
+    VertexRustState look = vertex_rust_state(mesh, input);
+    for (int c = 0; c < 3; ++c) {
+      std::vector<float> plane(n);
+      for (std::size_t v = 0; v < n; ++v) plane[v] = look.color[3 * v + c];
+      result.vertex_names.push_back(std::string("color_") + "rgb"[c]);
+      result.vertex_values.push_back(std::move(plane));
+    }
+    result.vertex_names.push_back("thickness");
+    result.vertex_values.push_back(std::move(look.thickness));
+    result.vertex_names.push_back("front");
+    result.vertex_values.push_back(std::move(look.front));
   }
   out_span.report(1.0);
 

@@ -42,9 +42,7 @@ struct AtmosphericSettings {
   GalvanicSettings galvanic;        // this object's nobility, contact tolerance, factor clamp
   AerationSettings aeration;        // distance (0: auto), jump, rays
   bool differential_aeration = true;
-  double porosity = 0.8;            // of rust (sect. 3.2 "affecting roughness and porosity")
-  double metal_roughness = 0.25;    // bare iron
-  double roughness_factor = 3;      // rust roughness = factor x metal roughness (measured, Fig. 5)
+  Vec3 up{0, 0, 1};                 // world up: undersides keep darker rust (the look)
   std::uint64_t seed = 0;
 };
 
@@ -73,11 +71,14 @@ struct AtmosphericReport {
 struct AtmosphericResult {
   // Per texel, row 0 at v near 0 (TexelImage): channels "loss" (m), "hole" (0/1), the five
   // oxide fractions of seed 001 Table 1 ("magnetite", "hematite", "goethite", "lepidocrocite",
-  // "maghemite"; sum 1 where corroded, 0 elsewhere), "porosity", "roughness", "age" (years
-  // since the texel corroded, -1 where clean), "coverage" (1 on the surface, 0 off it).
+  // "maghemite"; sum 1 where corroded, 0 elsewhere), "age" (years since the texel corroded, -1
+  // where clean), "front" (m along the surface to the rust's front, > 0 on rust), "through"
+  // (loss / sheet thickness), "coverage" (1 on the surface, 0 off it).
   TexelImage maps;
   // Per vertex, the barycentric-weighted mean of the texels of its triangles (ARCHITECTURE.md
-  // attribute names without "rust_"): same channels but "coverage"; "hole" is the hole share.
+  // attribute names without "rust_"): "loss", "hole" (the hole share), the oxides and "age"; then
+  // what the look reads (core/appearance/vertex_state.h): "color_r", "color_g", "color_b",
+  // "thickness" (m) and "front" (m, along the mesh's edges).
   std::vector<std::string> vertex_names;
   std::vector<std::vector<float>> vertex_values;
   AtmosphericReport report;

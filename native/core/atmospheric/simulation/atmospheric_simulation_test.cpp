@@ -40,7 +40,7 @@ TEST(AtmosphericSimulation, MapsVerticesAndReportAgree) {
   EXPECT_NEAR(r.report.area_m2, 0.25, 1e-12);
   EXPECT_EQ(r.maps.width, 96);
   ASSERT_EQ(r.maps.channels.size(), 11u);
-  ASSERT_EQ(r.vertex_names.size(), 10u);
+  ASSERT_EQ(r.vertex_names.size(), 13u);
   // Lost mass from the loss map.
   const auto& loss = r.maps.channels[channel(r, "loss")];
   double mass = 0;
@@ -56,10 +56,12 @@ TEST(AtmosphericSimulation, MapsVerticesAndReportAgree) {
       ASSERT_NEAR(oxide, 1.0, 1e-5);
       ASSERT_GE(age, 0.f);
       ASSERT_LE(age, 4.f + 1e-5f);
-      ASSERT_GT(r.maps.channels[channel(r, "roughness")][i], static_cast<float>(s.metal_roughness));
+      ASSERT_GT(r.maps.channels[channel(r, "front")][i], 0.f);
+      ASSERT_NEAR(r.maps.channels[channel(r, "through")][i], loss[i] / s.thickness, 1e-6);
     } else {
       ASSERT_EQ(age, -1.f);
       ASSERT_EQ(oxide, 0.0);
+      ASSERT_LT(r.maps.channels[channel(r, "front")][i], 0.f);
     }
   }
   // Vertex means stay in range and some vertices are rusty.
@@ -112,7 +114,7 @@ TEST(AtmosphericSimulation, RefusesBadSettingsAndMasks) {
   s.scratch.assign(3, 2.f);
   EXPECT_THROW(run(m, s), InvalidInput);
   s.scratch.clear();
-  s.porosity = 2;
+  s.galvanic.max_factor = 0.5;
   EXPECT_THROW(run(m, s), InvalidInput);
 }
 
@@ -127,6 +129,11 @@ void expect_sane(const uv_test::UvMesh& m, const AtmosphericSettings& s, const A
       if (name == "loss") {
         EXPECT_GE(x, 0.f);
         EXPECT_LE(x, s.thickness * (1 + 1e-6));
+      } else if (name == "front") {
+        EXPECT_LE(std::fabs(x), 0.02f + 1e-6f);
+      } else if (name == "thickness") {
+        EXPECT_GE(x, 0.f);
+        EXPECT_LE(x, 10 * s.thickness);
       } else if (name != "age") {
         EXPECT_GE(x, 0.f) << name;
         EXPECT_LE(x, 1.f + 1e-6f) << name;
@@ -172,9 +179,6 @@ TEST(AtmosphericSimulation, CrowdedSeamsDoNotLeaveTheWalkWithoutAClearTexel) {
   s.k_ext = 1.56863;
   s.galvanic.nobility = 0.752941;
   s.differential_aeration = false;
-  s.porosity = 0.0627451;
-  s.metal_roughness = 0.117647;
-  s.roughness_factor = 1.61765;
   s.seed = 65535;
   expect_sane(m, s, run(m, s));
 }
@@ -206,8 +210,6 @@ TEST(AtmosphericSimulation, VertexValuesStayConvexMeansOfTheirTexels) {
   s.delta_spread = 0.501961;
   s.aeration.jump = 0.25098;
   s.aeration.rays = 2;
-  s.metal_roughness = 0.25098;
-  s.roughness_factor = 2.99608;
   s.seed = 720896;
   expect_sane(m, s, run(m, s));
 }

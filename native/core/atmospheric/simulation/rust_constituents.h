@@ -17,7 +17,7 @@ namespace corrode {
 
 // Fractions in the order of kConstituentNames (magnetite, hematite, goethite, lepidocrocite,
 // maghemite), summing to 1. age_years: time since the texel corroded (>= 0); depth_share: lost
-// thickness / sheet thickness in [0, 1]; key: the texel's random bits.
-std::array<float, kConstituentCount> rust_constituents(double age_years, double depth_share, std::uint64_t key);
+// thickness / sheet thickness in [0, 1].
+std::array<float, kConstituentCount> rust_constituents(double age_years, double depth_share);
 
 }  // namespace corrode

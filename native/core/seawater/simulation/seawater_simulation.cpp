@@ -15,6 +15,7 @@
 #include "core/seawater/lsystem/derivation.h"
 #include "core/seawater/query/seawater_query.h"
 #include "core/seawater/simulation/current_tendencies.h"
+#include "core/seawater/simulation/seawater_rust_state.h"
 #include "core/util/errors.h"
 #include "core/util/random.h"
 #include "core/util/release_storage.h"
@@ -31,6 +32,7 @@ void validate(const SeawaterSettings& s) {
     if (!ok) throw InvalidInput("seawater: " + what);
   };
   require(s.iterations >= 0 && s.iterations <= 100000, "iterations must be in [0, 100000]");
+  require(std::isfinite(s.years) && s.years > 0 && s.years <= 1000, "years must be in (0, 1000]");
   require(s.seed_count >= 1 && s.seed_count <= 1000000, "seed_count must be in [1, 1000000]");
   require(s.seed_quantile >= 0 && s.seed_quantile <= 1, "seed_quantile must be in [0, 1]");
   require(std::isfinite(s.spacing) && s.spacing >= 0, "spacing must be finite and >= 0");
@@ -329,6 +331,7 @@ SeawaterResult simulate_seawater(const SurfaceMesh& mesh, const std::vector<Surf
     for (std::size_t t = 2; t < kRustTypeCount; ++t) result.layer[t][v] = 0;
     result.blister_height[v] = 0;
   }
+  add_seawater_rust_state(mesh, settings, result);
   progress.report(1.0, "transfer");
   return result;
 }

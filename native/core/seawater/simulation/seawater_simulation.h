@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/appearance/vertex_state.h"
 #include "core/fields/environment_fields.h"
 #include "core/mesh/surface_mesh.h"
 #include "core/seawater/lsystem/modules.h"
@@ -29,6 +30,7 @@ inline constexpr int kDefaultCrackLifespan = 0;
 
 struct SeawaterSettings {
   int iterations = 69;          // derivation steps (seed 000 Fig. 15 runs to 69)
+  double years = 5;             // years of immersion the run stands for (its look: seawater_rust_state.h)
   std::uint64_t seed = 0;       // seeds, graph sampling, field jitter, salt noise
   FieldSettings fields;         // currents, up, salt scale, rays ... (fields.seed is overridden)
   int steps_per_current = 1;    // q = 1 / frequency of Table 1
@@ -80,6 +82,8 @@ struct SeawaterResult {
   std::array<std::vector<float>, kRustTypeCount> layer;  // [type - 1]
   std::vector<float> blister_height;
   std::vector<float> age;
+  std::vector<float> loss;  // metres of steel lost (seawater_rust_state.h)
+  VertexRustState look;     // the rust's colour, thickness and front (core/appearance/vertex_state.h)
   std::vector<SeawaterStep> history;
   std::size_t graph_nodes = 0;
   double spacing = 0;
