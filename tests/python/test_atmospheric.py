@@ -119,7 +119,7 @@ def test_outputs_have_the_documented_shapes_names_and_ranges(uniform_run):
     rusted_vertices = uniform_run["age"] >= 0
     assert (uniform_run["thickness"][rusted_vertices] > 2 * uniform_run["loss"][rusted_vertices]).all()
     assert (uniform_run["front"][rusted_vertices] > 0).all() and (uniform_run["front"][~rusted_vertices] < 0).all()
-    np.testing.assert_allclose(maps["through"], maps["loss"] / 0.05, atol=1e-6)
+    assert (maps["through"] >= 0.45 * maps["loss"] / 0.05 - 1e-6).all() and (maps["through"] <= 1).all()
     for name, image in maps.items():
         assert image.shape == (128, 128) and image.dtype == np.float32, name
     rusted = maps["loss"] > 0
@@ -172,9 +172,9 @@ def test_thinner_sheets_hole_sooner_and_only_where_the_loss_reaches_the_thicknes
 
 
 def test_a_thin_sheet_is_holed_after_fewer_years_than_a_thick_one():
-    def first_hole_year(thickness):
+    def first_hole_year(thickness):  # the first year a hole shows (the maps' through above 1/2)
         for years in (1, 2, 4, 8, 16, 32):
-            if run(years=years, corrosivity="C5", thickness=thickness, seed=4)["report"]["holes"]:
+            if (run(years=years, corrosivity="C5", thickness=thickness, seed=4)["maps"]["through"] > 0.5).any():
                 return years
         return math.inf
     assert first_hole_year(0.1e-3) < first_hole_year(1.0e-3)
@@ -571,3 +571,42 @@ def test_the_largest_map_is_refused_by_the_memory_check_not_by_a_lower_limit(mon
         run(years=1.0, resolution=16384)
     with pytest.raises(ValueError, match="resolution"):
         run(years=1.0, resolution=16385)
+
+
+def _hole_sizes(through, texel_area):
+    """Areas (m^2) of the holes the look opens (through above 1/2), 4-connected."""
+    mask = through > 0.5
+    seen = np.zeros_like(mask)
+    sizes = []
+    for y0, x0 in zip(*np.nonzero(mask)):
+        if seen[y0, x0]:
+            continue
+        stack, count = [(y0, x0)], 0
+        seen[y0, x0] = True
+        while stack:
+            y, x = stack.pop()
+            count += 1
+            for yy, xx in ((y + 1, x), (y - 1, x), (y, x + 1), (y, x - 1)):
+                if 0 <= yy < mask.shape[0] and 0 <= xx < mask.shape[1] and mask[yy, xx] and not seen[yy, xx]:
+                    seen[yy, xx] = True
+                    stack.append((yy, xx))
+        sizes.append(count * texel_area)
+    return np.array(sizes)
+
+
+def test_holes_have_their_size_in_millimetres_at_any_resolution():
+    """A 0.5 mm sheet pitted through: the holes the look opens are a millimetre and more across
+    and as many and as large at 256^2 as at 512^2 texels (the walk's own one-texel holes are not)."""
+    vertices, triangles, uvs = shapes.uv_plane(size=0.15, cells=15)
+    found = {}
+    for resolution in (256, 512):
+        r = sim.simulate_atmospheric(vertices, triangles, uvs, years=12, corrosivity="high", thickness=0.5e-3,
+                                     mode="pitting", resolution=resolution, seed=3, aeration=False)
+        sizes = _hole_sizes(r["maps"]["through"], (0.15 / resolution) ** 2)
+        found[resolution] = sizes
+        assert len(sizes) > 20, len(sizes)
+        assert np.median(sizes) > 0.5e-6  # half a square millimetre and more: not single texels
+    coarse, fine = found[256], found[512]
+    assert abs(len(fine) - len(coarse)) < 0.3 * len(coarse), (len(coarse), len(fine))
+    assert abs(fine.sum() - coarse.sum()) < 0.3 * coarse.sum(), (coarse.sum(), fine.sum())
+    assert abs(np.median(fine) - np.median(coarse)) < 0.35 * np.median(coarse)

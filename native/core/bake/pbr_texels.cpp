@@ -239,8 +239,9 @@ PbrTexels evaluate_pbr_texels(const SurfaceMesh& mesh, const TexelCoverage& cove
     LookEvaluator evaluator(graph);
     apply_look_settings(evaluator, graph, look);
     evaluator.set_uniform(graph.input("Time"), 1e30f);  // the end state
-    evaluator.set_uniform(graph.input("Through Threshold"), through_from_texels ? 0.985f : 0.5f);
-    evaluator.set_uniform(graph.input("Through Noise"), through_from_texels ? 0.03f : 0.3f);
+    // A per-texel field is its own edge (a little raggedness at most); a per-vertex hole share is
+    // made ragged by noise.
+    evaluator.set_uniform(graph.input("Through Noise"), through_from_texels ? 0.05f : 0.3f);
     evaluator.set_varying(position_input, position[0].data(), position[1].data(), position[2].data());
     if (!value[kColorR].empty())
       evaluator.set_varying(slot_input[kColorR], value[kColorR].data(), value[kColorG].data(), value[kColorB].data());

@@ -130,7 +130,7 @@ TEST(PbrTexels, HolesFromThroughMapsHaveTheirSizeAtAnyResolution) {
     for (int x = 0; x < n; ++x) {
       const double px = (x + 0.5) / n * 0.1 - 0.05, py = (y + 0.5) / n * 0.1 - 0.05;
       const double r = std::hypot(px, py);
-      through[static_cast<std::size_t>(y) * n + x] = static_cast<float>(std::clamp(1.0 - (r - 0.02) / 0.02, 0.0, 1.0));
+      through[static_cast<std::size_t>(y) * n + x] = static_cast<float>(std::clamp(1.0 - (r - 0.018) / 0.008, 0.0, 1.0));
       loss[static_cast<std::size_t>(y) * n + x] = through[static_cast<std::size_t>(y) * n + x] * 5e-4f;
     }
   const std::vector<TexelLayer> texel = {{"through", n, n, through}, {"age", n, n, age}, {"front", n, n, front},
@@ -145,8 +145,8 @@ TEST(PbrTexels, HolesFromThroughMapsHaveTheirSizeAtAnyResolution) {
     for (float o : t.opacity) open += o < 0.5f;
     area[k] = static_cast<double>(open) / (static_cast<double>(res) * res) * 0.01;  // m^2
   }
-  // Through >= 0.985 within a radius of about 20.3 mm: 1.3e-3 m^2, the same at both resolutions.
-  EXPECT_NEAR(area[0], M_PI * 0.0203 * 0.0203, 2e-4);
+  // Through above 1/2 within a radius of about 22 mm: 1.5e-3 m^2, the same at both resolutions.
+  EXPECT_NEAR(area[0], M_PI * 0.022 * 0.022, 2e-4);
   EXPECT_NEAR(area[1], area[0], 0.03 * area[0]);
 }
 

@@ -12,6 +12,7 @@
 #include "core/appearance/front_distance.h"
 #include "core/appearance/vertex_state.h"
 #include "core/atmospheric/simulation/rust_constituents.h"
+#include "core/atmospheric/simulation/through_map.h"
 #include "core/atmospheric/starting/start_points.h"
 #include "core/atmospheric/surface/texel_surface.h"
 #include "core/atmospheric/walk/corrosion_walk.h"
@@ -99,6 +100,13 @@ AtmosphericResult simulate_atmospheric(const SurfaceMesh& mesh, std::span<const 
   std::vector<double> weights = start_point_weights(mesh, factors);
   if (contact.is_protected) std::fill(weights.begin(), weights.end(), 0.0);  // the nobler metal: p_i = 0
   const StartPointSampler sampler(std::move(weights));
+  // The walk's randomness in space: susceptibility and pit sites at physical lengths.
+  TexelFieldSettings field_settings;
+  field_settings.susceptibility_spread = s.delta_spread;
+  field_settings.pit_share = s.pitting ? s.pit_share : 0.0;
+  field_settings.seed = s.seed;
+  const TexelFields fields(mesh, surface, field_settings);
+  walk.fields = &fields;
   WalkResult w = run_corrosion_walk(surface, sampler, s.law, walk, span(progress, 0.4, 0.93, "random walk"));
   const std::size_t count = surface.count();
   // The rust's front along the texels, while their links are still there (docs/look.md).
@@ -150,7 +158,7 @@ AtmosphericResult simulate_atmospheric(const SurfaceMesh& mesh, std::span<const 
     const double depth_share = w.loss[k] / s.thickness;
     const auto oxide = rust_constituents(age, depth_share);
     maps.channels[kLoss][i] = static_cast<float>(w.loss[k]);
-    maps.channels[kThrough][i] = static_cast<float>(std::min(1.0, depth_share));
+    maps.channels[kThrough][i] = static_cast<float>(std::min(1.0, depth_share));  // loss / thickness, for now
     for (std::size_t c = 0; c < oxide.size(); ++c) maps.channels[kOxide0 + c][i] = oxide[c];
     maps.channels[kAge][i] = static_cast<float>(age);
   });
@@ -175,6 +183,14 @@ AtmosphericResult simulate_atmospheric(const SurfaceMesh& mesh, std::span<const 
     maps.channels[kHole][i] = w.state[k] == TexelState::Hole ? 1.f : 0.f;
   });
   release_storage(texel_front);
+  // Holes where the metal is gone over a patch, not at single texels (through_map.h).
+  {
+    std::vector<float> thinned = std::move(maps.channels[kThrough]);
+    maps.channels[kThrough] = maps.channels[kHole];
+    const double texel_size = std::sqrt(surface.total_area() / static_cast<double>(std::max<std::size_t>(count, 1)));
+    through_field(maps.channels[kThrough], thinned, maps.channels[kCoverage], maps.width, maps.height,
+                  kHoleSmoothing / texel_size);
+  }
   out_span.report(0.5);
 
   // Per vertex: each texel splats onto its triangle's corners by its barycentric weight x area.

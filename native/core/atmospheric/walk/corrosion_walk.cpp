@@ -172,12 +172,19 @@ class Walk {
   // (`pit`) runs the law the pitting factor p deeper (p = deepest pit / mean loss), so its local
   // time is that of a texel with 1/p of its loss and its increments shrink with depth the way
   // the law's do, rather than digging p x δ(0) at every visit.
-  double delta(std::uint32_t i, bool pit = false) { return delta_at(cell_[i].loss, pit, walk_random_.uniform()); }
-  double delta_at(double loss, bool pit, double uniform) const {
+  double delta(std::uint32_t i, bool pit = false) {
+    return delta_at(cell_[i].loss, pit, walk_random_.uniform(), susceptibility(i));
+  }
+  // δ's random factor U (seed 001: uniform around 1). With the texel fields, the place's
+  // susceptibility (spread s, correlated over millimetres) times a visit's own draw (spread s/2);
+  // without, the visit's draw alone.
+  double susceptibility(std::size_t i) const { return s_.fields ? s_.fields->susceptibility(i) : 1.0; }
+  double delta_at(double loss, bool pit, double uniform, double susceptibility) const {
     const LossScale& k = loss_scale_[pit ? 1 : 0];
     const double mass = loss * k.mass_per_loss;  // w(t_local) by definition of t_local
     const double dm = increment_(mass);          // w(t_local + Δt) - w(t_local)
-    const double u = 1.0 - s_.delta_spread + 2.0 * s_.delta_spread * uniform;
+    const double spread = s_.fields ? 0.5 * s_.delta_spread : s_.delta_spread;
+    const double u = (1.0 - spread + 2.0 * spread * uniform) * susceptibility;
     return dm * k.loss_per_mass * u;
   }
 
@@ -207,7 +214,7 @@ class Walk {
       const bool pit = cell_[k].pit != 0;
       double loss = cell_[k].loss;
       for (int v = 0; v < count && loss < s_.thickness; ++v)
-        loss = std::min(s_.thickness, loss + delta_at(loss, pit, random.uniform()));
+        loss = std::min(s_.thickness, loss + delta_at(loss, pit, random.uniform(), susceptibility(k)));
       return loss;
     };
     double lambda = wanted_lambda;
@@ -330,7 +337,8 @@ class Walk {
     enlist(c, cell_[c].clean > 0 ? kFrontier : kInterior);
     // Pitting mode: pits start at the start points ("a localised surface defect", seed 001
     // sect. 2.2) and at a random share of the texels rust reaches.
-    if (s_.pitting && (start_point || walk_random_.uniform() < s_.pit_share)) cell_[c].pit = 1;
+    if (s_.pitting && (s_.fields ? s_.fields->pit(c) : start_point || walk_random_.uniform() < s_.pit_share))
+      cell_[c].pit = 1;
     deepen(c, delta(c));
   }
 

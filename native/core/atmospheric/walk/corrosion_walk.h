@@ -2,7 +2,7 @@
 // in SI units (ATMOSPHERIC-WALK.md):
 // - each iteration spreads from a random corroded texel with a clean neighbour to one of those
 //   neighbours, and deepens a random corroded texel with no clean neighbour (pitting mode: pits,
-//   a random share of the corroded texels, dig the pitting factor deeper);
+//   the texels of the fields' pit sites or else a random share, dig the pitting factor deeper);
 // - δ of a texel comes from its local time: invert the law at its loss, take the increment of
 //   the next time step, randomise it around that (U uniform in [1 - s, 1 + s]);
 // - a texel whose loss reaches the sheet thickness is a hole and is chosen no more;
@@ -21,6 +21,7 @@
 
 #include "core/atmospheric/law/corrosion_law.h"
 #include "core/atmospheric/starting/start_points.h"
+#include "core/atmospheric/surface/texel_fields.h"
 #include "core/atmospheric/surface/texel_surface.h"
 #include "core/util/large_buffer.h"
 #include "core/util/progress.h"
@@ -39,6 +40,9 @@ struct WalkSettings {
   double time_step = 1;              // years (Δt)
   double delta_spread = 0.5;         // s
   std::uint64_t seed = 0;
+  // Where the metal corrodes faster and where pits form, at physical lengths (texel_fields.h);
+  // null: δ's factor drawn per visit alone, pits at the start points and a random share of texels.
+  const TexelFields* fields = nullptr;
 };
 
 enum class TexelState : std::uint8_t { Clean = 0, Corroded = 1, Hole = 2 };

@@ -1,0 +1,23 @@
+// The share of the sheet eaten through, as the look reads it for holes and their rims
+// (docs/look.md). The walk's texels each lose metal by their own visits, so single texels go
+// through here and there, a texel in size at any resolution; steel does not part at a point, so a
+// hole is where the walk's holes fill the surroundings (their share, smoothed over 0.6 mm, above
+// one half), and its edge is that field's contour, the same at any resolution. Below that, the
+// metal thinned round the holes: 0.45 x loss / thickness, which alone never opens a hole but marks
+// the rim the look darkens. The walk's own holes (its mass balance, the report) are untouched.
+#pragma once
+
+#include <vector>
+
+namespace corrode {
+
+inline constexpr double kHoleSmoothing = 0.6e-3;  // metres: the Gaussian's sigma
+inline constexpr float kThinnedShare = 0.45f;     // loss / thickness's weight below the holes
+
+// through (width x height, image order) holds the walk's hole indicator (1 through, 0 not) on the
+// surface and `thinned` its loss / thickness; coverage is 1 on the surface, 0 off it. Makes
+// through max(smoothed indicator, kThinnedShare x thinned), the taps off the surface left out.
+void through_field(std::vector<float>& through, const std::vector<float>& thinned, const std::vector<float>& coverage,
+                   int width, int height, double sigma_texels);
+
+}  // namespace corrode
