@@ -1,10 +1,8 @@
-"""Renders the three objects rusted by the atmospheric model, each from its own camera, with the
-Corrode Rust material (Cycles, no denoising: Debian's Blender is built without OpenImageDenoise)
-into OUT_DIR/atmospheric_<object>.png, and prints each run's report.
-
-Each object shows the Corrode Rust material on the maps baked from its run's texel maps (batch
---bake): colour, roughness and metallic per texel, the loss as a tangent-space normal map, the
-holes through the opacity map.
+"""Renders the parts rusted by the atmospheric model, a mid shot and a close-up of each, with the
+Corrode Rust material on their baked maps, lit by a real sky (Poly Haven's CC0 "city" HDRI,
+scripts/fetch-hdri.sh), into OUT_DIR/atmospheric_<object>.png and atmospheric_<object>_close.png,
+and prints each run's report. Cycles without denoising (Debian's Blender has no
+OpenImageDenoise).
 
     blender -b atmospheric.blend -P demo/render_atmospheric.py -- OUT_DIR
 """
@@ -14,23 +12,12 @@ import sys
 
 import bpy
 
-SHOTS = (("Bolt", "Camera Bolt"), ("Pipe", "Camera Pipe"), ("Sheet", "Camera Sheet"))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import lighting  # noqa: E402
+
+SHOTS = (("Bolt", ("Bolt", "Nut")), ("Pipe", ("Pipe",)), ("Sheet", ("Sheet",)))
 REPORT_KEY = "atmospheric_report"
-
-
-def setup_render(scene):
-    scene.render.engine = "CYCLES"
-    scene.cycles.samples = 24
-    scene.cycles.device = "CPU"
-    scene.cycles.use_denoising = False
-    scene.view_layers[0].cycles.use_denoising = False
-    scene.cycles.max_bounces = 4
-    scene.cycles.transparent_max_bounces = 8
-    scene.render.resolution_x, scene.render.resolution_y = 640, 480
-    scene.render.resolution_percentage = 100
-    scene.render.image_settings.file_format = "PNG"
-    scene.view_settings.view_transform = "Filmic"
-    scene.view_settings.look = "High Contrast"
+SAMPLES = int(os.environ.get("CORRODE_DEMO_SAMPLES", "96"))
 
 
 def rust_material(obj):
@@ -57,14 +44,19 @@ def print_report(obj):
 
 def main(out_dir):
     scene = bpy.context.scene
-    setup_render(scene)
-    for name, camera in SHOTS:
-        obj = bpy.data.objects[name]
-        rust_material(obj)
-        print_report(obj)
-        scene.camera = bpy.data.objects[camera]
-        scene.render.filepath = os.path.join(out_dir, f"atmospheric_{name.lower()}.png")
-        bpy.ops.render.render(write_still=True)
+    lighting.render_settings(scene, samples=SAMPLES, resolution=(960, 640))
+    scene.cycles.max_bounces = 6
+    scene.cycles.transparent_max_bounces = 12
+    lighting.use_hdri(scene, os.path.join(out_dir, "hdri", "city.exr"), strength=1.0, rotation_deg=90.0)
+    lighting.add_sun(scene)
+    for name, parts in SHOTS:
+        for part in parts:
+            rust_material(bpy.data.objects[part])
+            print_report(bpy.data.objects[part])
+        for suffix, camera in (("", f"Camera {name}"), ("_close", f"Camera {name} Close")):
+            scene.camera = bpy.data.objects[camera]
+            scene.render.filepath = os.path.join(out_dir, f"atmospheric_{name.lower()}{suffix}.png")
+            bpy.ops.render.render(write_still=True)
 
 
 if __name__ == "__main__":

@@ -1,6 +1,7 @@
-"""Renders the rusted chain at five moments of its run — the baked Corrode Rust material's Time
-input at 0, ¼, ½, ¾ and the end — into OUT_DIR/timelapse_0.png .. timelapse_4.png, each labelled
-with its iteration, for run_demo.sh to put side by side.
+"""Renders the rusted chain at five moments of its run — the Corrode Rust material's Time input at
+0, ¼, ½, ¾ and the end — into OUT_DIR/timelapse_0.png .. timelapse_4.png, each labelled with its
+iteration, for run_demo.sh to put side by side. The material from the run's attributes plays the
+look back: young rust a thin orange tint, older rust a darker, thicker crust (docs/look.md).
 
     blender -b seawater.blend -P demo/render_timelapse.py -- OUT_DIR
 """
@@ -10,19 +11,30 @@ import sys
 
 import bpy
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import lighting  # noqa: E402
+
 FRAMES = 5
+SAMPLES = int(os.environ.get("CORRODE_DEMO_SAMPLES", "96"))
+
+
+def rust_module():
+    """The add-on's materials.rust (Blender 3.4 legacy add-on or 4.2+ extension)."""
+    import importlib
+    for name in ("corrode", "bl_ext.user_default.corrode"):
+        try:
+            return importlib.import_module(name + ".materials.rust")
+        except ImportError:
+            continue
+    raise SystemExit("render_timelapse: the Corrode add-on is not enabled")
 
 
 def main(out_dir):
     scene = bpy.context.scene
-    scene.render.engine = "CYCLES"
-    scene.cycles.samples = 24
-    scene.cycles.device = "CPU"
-    scene.cycles.use_denoising = False
-    scene.view_layers[0].cycles.use_denoising = False
-    scene.render.resolution_x, scene.render.resolution_y = 384, 240
-    scene.render.resolution_percentage = 100
-    scene.render.image_settings.file_format = "PNG"
+    lighting.render_settings(scene, samples=max(16, SAMPLES // 3), resolution=(480, 320))
+    lighting.use_hdri(scene, os.path.join(out_dir, "hdri", "city.exr"), strength=1.0, rotation_deg=90.0)
+    lighting.add_sun(scene)
+    scene.camera = bpy.data.objects["Camera Chain Close"]
     scene.render.use_stamp = True  # the iteration, burnt into each frame
     for flag in ("use_stamp_date", "use_stamp_time", "use_stamp_render_time", "use_stamp_frame",
                  "use_stamp_camera", "use_stamp_lens", "use_stamp_scene", "use_stamp_filename",
@@ -32,11 +44,11 @@ def main(out_dir):
     scene.render.use_stamp_note = True
     scene.render.stamp_font_size = 14
     chain = bpy.data.objects["Chain"]
-    material = chain.material_slots[0].material
     end = float(chain.get("corrode_time_end", 0.0))
-    if material is None or material.get("corrode_rust_baked") != chain.name or end <= 0:
-        raise SystemExit("render_timelapse: the chain shows no baked Corrode Rust material of a run")
-    time_input = material.node_tree.nodes["Corrode Rust Time"].inputs["Time"]  # docs/material.md
+    if end <= 0:
+        raise SystemExit("render_timelapse: the chain holds no run")
+    rust = rust_module()
+    time_input = rust.time_socket(rust.show(chain))  # docs/material.md
     for i in range(FRAMES):
         time = end * i / (FRAMES - 1)
         time_input.default_value = time

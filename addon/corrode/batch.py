@@ -18,6 +18,8 @@ a .blend, headless.
         [--current DX DY DZ INTENSITY SPREAD]... [--up {+Z,-Z,+Y,-Y,+X,-X}] \\
         [--salt-scale M] [--curvature-radius M] [--max-accessibility M] [--no-occluders] \\
         [--share-rays | --no-share-rays] \\
+        [--look-preset NAME] [--steel {weathered,machined,mill_scale}] [--relief X] \\
+        [--feature-scale X] [--tone X] \\
         [--preview FIELD] [--save OUT.blend]
 
 --objects       objects to process (mesh objects of the file's view layer)
@@ -100,6 +102,17 @@ a .blend, headless.
 --share-rays, --no-share-rays
                 on dense meshes neighbouring vertices share their rays (the default), or every
                 vertex traces all of its own (slower, each vertex's own estimate)
+--look-preset NAME, --steel CONDITION, --relief X, --feature-scale X, --tone X
+                the look of the rust (the Look panel), set on the objects before any run,
+                --show-rust or --bake, so the material shows it and the maps are baked with it:
+                --look-preset "Fresh rust", "Weathered steel", "Marine" or "Heavy scale" (quote
+                the name; case, spaces and hyphens do not matter) sets all four, the other flags
+                change it further; without a preset, settings not given keep the object's own.
+                --steel: the bare steel, weathered (grey, matte), machined (bright, smooth) or
+                mill_scale (hot-rolled blue-black oxide, rough); --relief: 0 (flat) to 4, 1 as
+                measured; --feature-scale: every feature length times X, 0.05 to 20 (at 1 specks
+                0.3-2 mm, pit craters 0.3-3 mm, plates 2-20 mm, blotches 5-30 mm); --tone: -1
+                (fresher, orange) to 1 (older, darker brown)
 --preview FIELD show the Corrode Preview material with FIELD: curvature_max, curvature_gaussian,
                 curvature_mean, accessibility, orientation, salt, current_N, or a rust type
                 (magnetite, hematite, blister, deposit, pit, crack), or a full attribute name
@@ -153,6 +166,13 @@ FREQUENCIES = ("1", "1/2", "1/3")
 BAKE_PRESETS = ("gltf", "unreal", "unity")
 BAKE_FORMATS = ("exr", "png")
 UP_CHOICES = {"+Z": 'POS_Z', "-Z": 'NEG_Z', "+Y": 'POS_Y', "-Y": 'NEG_Y', "+X": 'POS_X', "-X": 'NEG_X'}
+# Numeric look flags: the corrode.sim.look setting, the Object.corrode property whose hard range
+# bounds it (as for the atmospheric flags) and what its message says it counts.
+LOOK_NUMBERS = {
+    "--relief": ("relief", "look_relief", "times the measured relief"),
+    "--feature-scale": ("feature_scale", "look_feature_scale", "times the measured feature lengths"),
+    "--tone": ("tone", "look_tone", "-1 fresher, 1 older"),
+}
 
 
 class BatchError(Exception):
@@ -165,6 +185,8 @@ class _Parser(argparse.ArgumentParser):
 
 
 def build_parser():
+    from .sim.look import STEEL_CONDITIONS
+
     parser = _Parser(prog="blender -b FILE.blend --addons corrode -P batch.py --",
                      description="Compute Corrode fields and simulate rust on objects of a .blend file.")
     parser.add_argument("--objects", nargs="+", required=True, metavar="NAME")
@@ -219,6 +241,13 @@ def build_parser():
     parser.add_argument("--max-accessibility", type=float)
     parser.add_argument("--no-occluders", action="store_true")
     parser.add_argument("--share-rays", action=argparse.BooleanOptionalAction, default=None)
+    parser.add_argument("--look-preset", metavar="NAME",
+                        help='the look of a preset: "Fresh rust", "Weathered steel", "Marine", "Heavy scale"')
+    parser.add_argument("--steel", choices=STEEL_CONDITIONS, help="the bare steel")
+    parser.add_argument("--relief", type=float, metavar="X", help="the rust's relief, 0 (flat) to 4; 1 as measured")
+    parser.add_argument("--feature-scale", type=float, metavar="X",
+                        help="every feature length times X, 0.05 to 20 (1: specks 0.3-2 mm, blotches 5-30 mm)")
+    parser.add_argument("--tone", type=float, metavar="X", help="-1 fresher, orange rust to 1 older, darker brown")
     parser.add_argument("--preview", metavar="FIELD")
     parser.add_argument("--save", metavar="OUT.blend")
     return parser
@@ -232,9 +261,12 @@ def script_arguments(argv=None):
 
 def parse(argv):
     args = build_parser().parse_args(argv)
-    if not (args.fields or args.preview or args.simulate or args.show_rust or args.bake or args.uv_create):
+    args.look = _look_flags(args)
+    if not (args.fields or args.preview or args.simulate or args.show_rust or args.bake or args.uv_create
+            or args.look is not None):
         raise BatchError("nothing to do: give --fields, --simulate MODEL, --preview FIELD, "
-                         "--show-rust and/or --bake DIR")
+                         "--show-rust, --bake DIR and/or a look (--look-preset NAME, --steel, --relief, "
+                         "--feature-scale, --tone)")
     bake_options = {"--bake-resolution": args.bake_resolution, "--bake-margin": args.bake_margin,
                     "--bake-formats": args.bake_formats, "--bake-preset": args.bake_preset,
                     "--bake-material": args.bake_material}
@@ -307,6 +339,31 @@ def parse(argv):
 
 def _flag_value(args, flag):
     return getattr(args, flag[2:].replace("-", "_"))
+
+
+def look_preset_name(text):
+    """The corrode.sim.look.LOOK_PRESETS name a --look-preset value means."""
+    from .sim.look import LOOK_PRESETS
+
+    names = {_choice_key(name): name for name in LOOK_PRESETS}
+    if _choice_key(text) not in names:
+        raise BatchError(f"--look-preset {text!r}: choose one of {', '.join(repr(n) for n in LOOK_PRESETS)}")
+    return names[_choice_key(text)]
+
+
+def _look_flags(args):
+    """What the look flags set: {"preset": LOOK_PRESETS name or None, "settings": the
+    corrode.sim.look settings given}, or None when none is given. Raises BatchError."""
+    settings = {"steel": args.steel} if args.steel is not None else {}
+    for flag, (key, setting, unit) in LOOK_NUMBERS.items():
+        value = _flag_value(args, flag)
+        _check_range(flag, value, setting, unit)
+        if value is not None:
+            settings[key] = value
+    preset = look_preset_name(args.look_preset) if args.look_preset is not None else None
+    if preset is None and not settings:
+        return None
+    return {"preset": preset, "settings": settings}
 
 
 def _setting_range(name):
@@ -383,8 +440,23 @@ def nobility_setting(text):
     return choices[key]
 
 
+def _apply_look(obj, look):
+    """Put the look flags' look on `obj`: the preset's settings (or the object's own without one),
+    changed by the settings given; the material's properties follow (materials.rust)."""
+    from .materials import rust
+    from .sim.look import look_settings
+
+    base = look_settings(preset=look["preset"]) if look["preset"] is not None else rust.object_look(obj)
+    rust.set_look_properties(obj, {**base, **look["settings"]})
+    shown = rust.object_look(obj)
+    print(f"corrode batch: '{obj.name}': look: {shown['steel'].replace('_', ' ')} steel, relief "
+          f"{shown['relief']:g}, feature size {shown['feature_scale']:g}×, tone {shown['tone']:+g}")
+
+
 def _apply_settings(obj, args):
     settings = obj.corrode
+    if args.look is not None:
+        _apply_look(obj, args.look)
     if args.seed is not None:
         settings.seed = args.seed
     if args.up is not None:

@@ -165,6 +165,13 @@ std::vector<std::string> comma_list(std::string_view token) {
   return out;
 }
 
+// {"--relief", "--tone"} -> "--relief, --tone".
+std::string joined(const std::vector<std::string>& options) {
+  std::string out;
+  for (const std::string& option : options) out += (out.empty() ? "" : ", ") + option;
+  return out;
+}
+
 // Shortest round-trip text of a number, for messages ("1000", not "1000.000000").
 std::string text(double value) {
   char buffer[32];
@@ -211,6 +218,24 @@ double in_range(std::string_view option, double value, double lo, double hi, boo
   return value;
 }
 
+bool is_look_option(std::string_view a) {
+  return a == "--steel" || a == "--relief" || a == "--feature-scale" || a == "--tone";
+}
+
+// One of the look's options (is_look_option), into the settings of the baked maps; the ranges
+// are check_look_settings' own.
+void parse_look_option(Tokens& tokens, std::string_view a, LookSettings& look) {
+  const std::string_view v = tokens.value(a, 1, 0);
+  if (a == "--steel")
+    look.steel = as_usage(a, [&] { return steel_condition(v); });
+  else if (a == "--relief")
+    look.relief = in_range(a, to_double(a, v), 0, 4);
+  else if (a == "--feature-scale")
+    look.feature_scale = in_range(a, to_double(a, v), 0.05, 20);
+  else
+    look.tone = in_range(a, to_double(a, v), -1, 1);
+}
+
 AtmosphericCommand parse_atmospheric(Tokens& tokens) {
   AtmosphericCommand c;
   bool law_given = false;
@@ -221,11 +246,15 @@ AtmosphericCommand parse_atmospheric(Tokens& tokens) {
     c.corrosivity = described;
   };
   AtmosphericSettings& s = c.settings;
-  bool bake_option = false;
+  std::vector<std::string> bake_options;  // the options given that only a bake uses, each once
   while (!tokens.done()) {
     const std::string_view a = tokens.take();
-    bake_option = bake_option || (a.starts_with("--bake-"));
-    if (a == "--out" || a == "-o") {
+    if ((a.starts_with("--bake-") || is_look_option(a)) &&
+        std::find(bake_options.begin(), bake_options.end(), a) == bake_options.end())
+      bake_options.emplace_back(a);
+    if (is_look_option(a)) {
+      parse_look_option(tokens, a, c.bake_look);
+    } else if (a == "--out" || a == "-o") {
       c.output_dir = tokens.value(a, 1, 0);
     } else if (a == "--years") {
       s.years = in_range(a, to_double(a, tokens.value(a, 1, 0)), 0, 1000);
@@ -289,8 +318,8 @@ AtmosphericCommand parse_atmospheric(Tokens& tokens) {
   }
   if (c.input.empty()) throw UsageError("atmospheric: MESH file missing");
   if (c.output_dir.empty()) throw UsageError("atmospheric: --out DIR missing");
-  if (!c.bake_dir && bake_option)
-    throw UsageError("atmospheric: --bake-resolution, --bake-formats and --bake-preset need --bake DIR");
+  if (!c.bake_dir && !bake_options.empty())
+    throw UsageError("atmospheric: " + joined(bake_options) + " need --bake DIR: they set the baked maps");
   return c;
 }
 
@@ -384,6 +413,14 @@ MESH must carry UV coordinates (OBJ vt, PLY u v / s t, OFF texcoords, OM); units
   --bake-resolution N        texels per side of the baked maps (default: --resolution)
   --bake-formats exr,png     exr, png or both (default exr)
   --bake-preset P            packed PNGs: gltf, unreal, unity, comma-separated
+  the look of the baked maps (docs/look.md; with --bake only):
+  --steel S                  the bare steel: weathered (grey, matte; default), machined (bright,
+                             smooth) or mill_scale (hot-rolled blue-black oxide, rough)
+  --relief R                 the rust's relief times R, 0 (flat) .. 4 (default 1, as measured)
+  --feature-scale F          every feature length times F, 0.05 .. 20 (default 1: specks 0.3-2 mm,
+                             pit craters 0.3-3 mm, plates 2-20 mm, blotches 5-30 mm)
+  --tone T                   the rust's tone, -1 (fresher, orange) .. 1 (older, darker brown)
+                             (default 0)
 
 exit status: 0 done, 2 bad usage or unusable input, 1 anything else (e.g. output not writable).
 )";

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/appearance/look_settings.h"
 #include "core/atmospheric/simulation/atmospheric_simulation.h"
 #include "core/bake/channel_packing.h"
 #include "core/fields/environment_fields.h"
@@ -48,6 +49,8 @@ struct AtmosphericCommand {
   int bake_resolution = 0;              // --bake-resolution; 0: the run's --resolution
   bool bake_exr = true, bake_png = false;  // --bake-formats exr,png
   std::vector<PackingPreset> bake_presets;  // --bake-preset gltf[,unreal,unity]
+  // --steel, --relief, --feature-scale, --tone; metres_per_unit stays 1: the mesh is in metres.
+  LookSettings bake_look;
 };
 
 struct Command {

@@ -5,9 +5,11 @@
 #include <cmath>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
+#include "core/appearance/look_settings.h"
 #include "core/atmospheric/law/corrosion_law.h"
 #include "core/bake/channel_packing.h"
 
@@ -204,10 +206,73 @@ TEST(CliArguments, BadAtmosphericUsageSaysWhy) {
   for (const auto& args : bad) EXPECT_THROW(parse(args), UsageError) << args.back();
 }
 
+TEST(CliArguments, AtmosphericBakeLook) {
+  const AtmosphericCommand a = parse({"atmospheric", "m.obj", "-o", "d", "--bake", "maps", "--steel", "mill_scale",
+                                      "--relief", "2.5", "--feature-scale", "0.5", "--tone", "-0.75"})
+                                   .atmospheric;
+  EXPECT_EQ(a.bake_look.steel, SteelCondition::MillScale);
+  EXPECT_EQ(a.bake_look.relief, 2.5);
+  EXPECT_EQ(a.bake_look.feature_scale, 0.5);
+  EXPECT_EQ(a.bake_look.tone, -0.75);
+  EXPECT_EQ(a.bake_look.metres_per_unit, 1.0);  // the mesh file is in metres
+  // The ends of each range are accepted.
+  const AtmosphericCommand ends = parse({"atmospheric", "m.obj", "-o", "d", "--bake", "maps", "--relief", "0",
+                                         "--feature-scale", "20", "--tone", "1", "--steel", "machined"})
+                                      .atmospheric;
+  EXPECT_EQ(ends.bake_look.relief, 0.0);
+  EXPECT_EQ(ends.bake_look.feature_scale, 20.0);
+  EXPECT_EQ(ends.bake_look.tone, 1.0);
+  EXPECT_EQ(ends.bake_look.steel, SteelCondition::Machined);
+}
+
+TEST(CliArguments, AtmosphericBakeLookDefaultsAreTheCores) {
+  const LookSettings look = parse({"atmospheric", "m.obj", "-o", "d", "--bake", "maps"}).atmospheric.bake_look;
+  const LookSettings core;
+  EXPECT_EQ(look.steel, core.steel);
+  EXPECT_EQ(look.relief, core.relief);
+  EXPECT_EQ(look.feature_scale, core.feature_scale);
+  EXPECT_EQ(look.tone, core.tone);
+  EXPECT_EQ(look.growth_exponent, core.growth_exponent);
+}
+
+TEST(CliArguments, AtmosphericAcceptsAndRefusesWhatTheLookChecks) {
+  // Every value the parser accepts passes check_look_settings, and the first refused does not.
+  for (const auto& [option, inside, outside] : std::vector<std::tuple<const char*, const char*, const char*>>{
+           {"--relief", "4", "4.01"}, {"--feature-scale", "0.05", "0.049"}, {"--tone", "-1", "-1.01"}}) {
+    const LookSettings look =
+        parse({"atmospheric", "m.obj", "-o", "d", "--bake", "x", option, inside}).atmospheric.bake_look;
+    EXPECT_NO_THROW(check_look_settings(look)) << option;
+    EXPECT_THROW(parse({"atmospheric", "m.obj", "-o", "d", "--bake", "x", option, outside}), UsageError) << option;
+  }
+}
+
+TEST(CliArguments, BadAtmosphericLookSaysWhy) {
+  const auto has = [](const std::string& message, const std::string& part) {
+    return message.find(part) != std::string::npos;
+  };
+  const std::string relief = usage_error({"atmospheric", "m.obj", "-o", "d", "--bake", "x", "--relief", "5"});
+  EXPECT_TRUE(has(relief, "--relief") && has(relief, "[0, 4]") && has(relief, "5")) << relief;
+  const std::string scale = usage_error({"atmospheric", "m.obj", "-o", "d", "--bake", "x", "--feature-scale", "0"});
+  EXPECT_TRUE(has(scale, "--feature-scale") && has(scale, "[0.05, 20]")) << scale;
+  const std::string tone = usage_error({"atmospheric", "m.obj", "-o", "d", "--bake", "x", "--tone", "2"});
+  EXPECT_TRUE(has(tone, "--tone") && has(tone, "[-1, 1]")) << tone;
+  const std::string steel = usage_error({"atmospheric", "m.obj", "-o", "d", "--bake", "x", "--steel", "chrome"});
+  EXPECT_TRUE(has(steel, "--steel") && has(steel, "chrome") && has(steel, "mill_scale")) << steel;
+  const std::string word = usage_error({"atmospheric", "m.obj", "-o", "d", "--bake", "x", "--tone", "old"});
+  EXPECT_TRUE(has(word, "--tone") && has(word, "not a finite number")) << word;
+  const std::string missing = usage_error({"atmospheric", "m.obj", "-o", "d", "--bake", "x", "--relief"});
+  EXPECT_TRUE(has(missing, "--relief") && has(missing, "needs 1 value")) << missing;
+  // Without a bake the look would be dropped: say so, naming each option given once.
+  const std::string unbaked = usage_error({"atmospheric", "m.obj", "-o", "d", "--relief", "2", "--tone", "0.5",
+                                           "--relief", "3"});
+  EXPECT_TRUE(has(unbaked, "--relief, --tone need --bake DIR")) << unbaked;
+}
+
 TEST(CliArguments, UsageListsBothCommands) {
   const std::string usage = usage_text();
   for (const char* part : {"corrode fields INPUT", "corrode atmospheric MESH --out DIR", "--corrosivity",
-                           "--climate", "--partner FILE:METAL", "--mode uniform|pitting", "_rust.exr"})
+                           "--climate", "--partner FILE:METAL", "--mode uniform|pitting", "_rust.exr", "--steel S",
+                           "mill_scale", "--relief R", "--feature-scale F", "--tone T"})
     EXPECT_NE(usage.find(part), std::string::npos) << part;
 }
 

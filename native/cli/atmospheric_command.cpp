@@ -97,7 +97,7 @@ std::string safe_stem(const std::string& name) {
 }
 
 // The run's maps through the baker (docs/baking.md): texel layers, no per-vertex ones, so the
-// rust edges are the walk's own.
+// rust edges are the walk's own; the look of --steel, --relief, --feature-scale and --tone.
 PbrBakeResult bake_run_maps(const AtmosphericCommand& command, const UvMeshFile& input, const TexelImage& maps,
                             Progress& progress) {
   PbrBakeRequest r;
@@ -110,6 +110,7 @@ PbrBakeResult bake_run_maps(const AtmosphericCommand& command, const UvMeshFile&
   r.png = command.bake_png;
   r.layers_exr = false;  // the run's own NAME_rust.exr holds them
   r.presets = command.bake_presets;
+  r.look = command.bake_look;  // its metres_per_unit is 1: the mesh file is in metres
   return bake_pbr(input.mesh, input.uvs, r, progress);
 }
 

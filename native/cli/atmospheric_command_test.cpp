@@ -1,6 +1,7 @@
 #include "cli/atmospheric_command.h"
 
 #include <ImfChannelList.h>
+#include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
 #include <ImfInputFile.h>
 #include <gtest/gtest.h>
@@ -15,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "core/appearance/look_settings.h"
 #include "core/atmospheric/law/corrosion_law.h"
 #include "core/bake/channel_packing.h"
 #include "core/util/errors.h"
@@ -157,6 +159,50 @@ TEST(CliAtmospheric, BakesTheRunsMapsIntoThePbrSet) {
   const std::string report = slurp(atmospheric_outputs(command).report);
   EXPECT_NE(report.find("\"baked\""), std::string::npos);
   EXPECT_NE(report.find("plate_orm.png"), std::string::npos);
+}
+
+// The mean of a channel of an EXR file.
+double channel_mean(const std::string& path, const char* channel) {
+  Imf::InputFile file(path.c_str());
+  const Imath::Box2i window = file.header().dataWindow();
+  const int width = window.max.x - window.min.x + 1, height = window.max.y - window.min.y + 1;
+  std::vector<float> values(static_cast<std::size_t>(width) * static_cast<std::size_t>(height));
+  Imf::FrameBuffer frame;
+  frame.insert(channel, Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(values.data()) -
+                                                   (window.min.x + window.min.y * width) * sizeof(float),
+                                   sizeof(float), sizeof(float) * width));
+  file.setFrameBuffer(frame);
+  file.readPixels(window.min.y, window.max.y);
+  double sum = 0;
+  for (const float v : values) sum += v;
+  return sum / static_cast<double>(values.size());
+}
+
+TEST(CliAtmospheric, BakesTheMapsWithTheGivenLook) {
+  const TempDir dir("atmospheric_bake_look");
+  std::ofstream(dir / "plate.obj") << plane_obj(3, true);
+  AtmosphericCommand plain = small_command(dir, dir / "plate.obj");
+  plain.bake_dir = dir / "plain";
+  plain.bake_resolution = 32;
+  run_atmospheric(plain, nullptr);
+  AtmosphericCommand looked = plain;
+  looked.bake_dir = dir / "looked";
+  looked.bake_look.steel = SteelCondition::MillScale;
+  looked.bake_look.relief = 2.5;
+  looked.bake_look.feature_scale = 0.5;
+  looked.bake_look.tone = 1;
+  run_atmospheric(looked, nullptr);
+
+  const std::string report = slurp(dir / "looked/plate_bake.json");
+  const std::string look = "\"look\": {\"steel\": \"mill_scale\", \"relief\": 2.5, \"feature_scale\": 0.5, \"tone\": 1,";
+  EXPECT_NE(report.find(look), std::string::npos) << report;
+  EXPECT_NE(report.find("\"metres_per_unit\": 1}"), std::string::npos) << report;
+  EXPECT_NE(slurp(dir / "plain/plate_bake.json").find("\"look\": {\"steel\": \"weathered\", \"relief\": 1,"),
+            std::string::npos);
+  // The maps are drawn with it: the older tone darker, the height of another relief and feature size.
+  EXPECT_LT(channel_mean(dir / "looked/plate_base_color.exr", "R"),
+            0.8 * channel_mean(dir / "plain/plate_base_color.exr", "R"));
+  EXPECT_NE(channel_mean(dir / "looked/plate_height.exr", "Y"), channel_mean(dir / "plain/plate_height.exr", "Y"));
 }
 
 TEST(CliAtmospheric, PittingWithAPartnerAndAnOccluder) {

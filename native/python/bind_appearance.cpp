@@ -15,6 +15,7 @@
 #include "core/appearance/look_graph.h"
 #include "core/appearance/look_settings.h"
 #include "core/appearance/rust_look.h"
+#include "core/appearance/rust_state.h"
 #include "core/util/errors.h"
 
 namespace corrode::python {
@@ -106,6 +107,26 @@ py::dict evaluate_look(const py::dict& inputs, std::size_t count, const std::opt
   return result;
 }
 
+// The rust's own colour (core/appearance/rust_state.h) at each row: shares (N, 5) of the
+// constituents, age_years, up (N,); as linear RGB (N, 3).
+py::array_t<float> rust_colors(const FloatArray& shares, const FloatArray& age_years, const FloatArray& up,
+                               double chloride) {
+  if (shares.ndim() != 2 || shares.shape(1) != static_cast<py::ssize_t>(kConstituentCount))
+    throw InvalidInput("shares must have shape (N, 5)");
+  const auto n = shares.shape(0);
+  if (age_years.ndim() != 1 || age_years.shape(0) != n || up.ndim() != 1 || up.shape(0) != n)
+    throw InvalidInput("age_years and up must have one value per row of shares");
+  py::array_t<float> out({n, py::ssize_t{3}});
+  float* o = out.mutable_data();
+  for (py::ssize_t i = 0; i < n; ++i) {
+    PhaseShares s{};
+    for (std::size_t c = 0; c < kConstituentCount; ++c) s[c] = shares.at(i, static_cast<py::ssize_t>(c));
+    const LinearRgb c = rust_color(s, {age_years.at(i), up.at(i), chloride});
+    o[3 * i] = static_cast<float>(c.r), o[3 * i + 1] = static_cast<float>(c.g), o[3 * i + 2] = static_cast<float>(c.b);
+  }
+  return out;
+}
+
 }  // namespace
 
 void bind_appearance(py::module_& m) {
@@ -122,6 +143,8 @@ void bind_appearance(py::module_& m) {
         return py::make_tuple(py::make_tuple(s.color.r, s.color.g, s.color.b), s.roughness, s.metallic);
       },
       py::arg("steel"), "Bare steel's ((r, g, b) linear base colour, roughness, metallic) by condition name.");
+  m.def("rust_colors", &rust_colors, py::arg("shares"), py::arg("age_years"), py::arg("up"), py::arg("chloride") = 0.0,
+        "The rust's own linear colour (N, 3) from constituent shares (N, 5), ages in years and normal . up.");
   m.def("evaluate_look", &evaluate_look, py::arg("inputs"), py::arg("count"), py::arg("definition") = py::none(),
         "The look's node graph (the embedded shaders/rust_look.json, or the JSON text `definition`) at "
         "`count` points: inputs name -> number, (3,), (count,) or (count, 3); returns name -> (count,) or "

@@ -141,7 +141,8 @@ py::dict maps_dict(TexelImage& image) {
 py::dict simulate(const py::array& vertices, const py::array& triangles, const py::object& uv_values,
                   const py::dict& options, const py::tuple& law, const py::object& scratch,
                   const py::object& grease, const std::vector<PartnerTuple>& partners,
-                  const std::vector<MeshPair>& occluders, int threads, const py::object& progress_callback) {
+                  const std::vector<MeshPair>& occluders, int threads, const py::object& progress_callback,
+                  const py::object& wetness) {
   SurfaceMesh mesh = mesh_from_arrays(vertices, triangles, "mesh");
   const FloatArray uvs = float_array(uv_values, "uvs");
   if (static_cast<std::size_t>(uvs.size()) != mesh.triangle_count() * 6)
@@ -150,6 +151,7 @@ py::dict simulate(const py::array& vertices, const py::array& triangles, const p
   AtmosphericSettings s = settings_from(options, law);
   s.scratch = vertex_mask(scratch, mesh.vertex_count(), "scratch");
   s.grease = vertex_mask(grease, mesh.vertex_count(), "grease");
+  s.wetness = vertex_mask(wetness, mesh.vertex_count(), "wetness");
   std::vector<GalvanicPartner> partner_list;
   partner_list.reserve(partners.size());
   for (std::size_t i = 0; i < partners.size(); ++i) {
@@ -183,7 +185,7 @@ py::list series_names() {
 void bind_atmospheric(py::module_& m) {
   m.def("simulate_atmospheric", &simulate, py::arg("vertices"), py::arg("triangles"), py::arg("uvs"),
         py::arg("options"), py::arg("law"), py::arg("scratch"), py::arg("grease"), py::arg("partners"),
-        py::arg("occluders"), py::arg("threads"), py::arg("progress"),
+        py::arg("occluders"), py::arg("threads"), py::arg("progress"), py::arg("wetness") = py::none(),
         "The atmospheric model of seed 001 (see corrode.sim.simulate_atmospheric).");
   m.def(
       "corrosion_law_mass", [](const py::tuple& law, double years) { return law_from_tuple(law).mass_per_area(years); },

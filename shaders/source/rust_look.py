@@ -12,9 +12,9 @@ each property, where it comes from, and its reference value in shared rust-look.
 - the front wanders by noise over 0.2-10 mm, with satellite spots in the band ahead of it;
 - the layer is a tint where thin and a crust where thick (opacity by thickness);
 - lightness and hue vary in blotches (5-30 mm), specks (0.3-2 mm) and gradients (10-50 cm);
-- matte rust, roughness about 0.86 +- 0.08;
-- the rust's top stands above the steel (thickness minus the metal lost); heavy rust breaks into
-  plates 2-20 mm across with lifted edges and gaps, some spalled off to the dark inner layer;
+- matte rust, roughness about 0.9 +- 0.05;
+- the rust's top stands above the steel (thickness minus the metal lost); heavy rust is laminar
+  scale, flakes 2-20 mm across whose edges lift, some fallen off to the dark inner layer;
 - pits are craters 0.3-3 mm across with dark bottoms and red rims, cracks dark lines with rims;
 - holes where the metal is eaten through, with a darker, flaking rim;
 - Time plays the run back: young rust is a thin orange tint that darkens and thickens with age.
@@ -39,6 +39,8 @@ FRESH = (0.4246, 0.1400, 0.0312)        # 5YR 5/8: fresh thin rust, ferrihydrite
 INNER = (0.040, 0.026, 0.018)           # near 5YR 2/1: the dark, magnetite-rich inner layer and pit bottoms
 HEMATITE_RED = (0.1724, 0.0356, 0.0221)  # 10R 3/6: pit rims
 DEPOSIT = (0.55, 0.55, 0.52)            # calcareous seawater deposit
+# Weathered steel, the inputs' defaults (the material links the object's own: look_settings.cpp).
+WEATHERED_STEEL, WEATHERED_ROUGHNESS = (0.23, 0.215, 0.20), 0.55
 
 
 def build():
@@ -62,8 +64,8 @@ def build():
     exponent = g.input("Growth Exponent", FLOAT, 0.5, 0.0, 2.0, description="layer thickness grows as age^n")
     threshold = g.input("Through Threshold", FLOAT, 0.5, 0.0, 1.0, description="Through at which a hole opens")
     through_noise = g.input("Through Noise", FLOAT, 0.3, 0.0, 1.0, description="raggedness of hole edges, in Through")
-    steel_color = g.input("Steel Color", COLOR, (0.36, 0.355, 0.35), description="bare steel's base colour")
-    steel_roughness = g.input("Steel Roughness", FLOAT, 0.5, 0.0, 1.0)
+    steel_color = g.input("Steel Color", COLOR, WEATHERED_STEEL, description="bare steel's base colour")
+    steel_roughness = g.input("Steel Roughness", FLOAT, WEATHERED_ROUGHNESS, 0.0, 1.0)
     steel_metallic = g.input("Steel Metallic", FLOAT, 1.0, 0.0, 1.0)
     relief = g.input("Relief", FLOAT, 1.0, 0.0, 4.0, description="scales the rust's relief")
     feature_scale = g.input("Feature Scale", FLOAT, 1.0, 0.05, 20.0, description="scales every feature length")
@@ -88,9 +90,9 @@ def build():
     pit_z = field(0.0022, 0, (2.6, -3.9, -8.8), "pit")
     crack_z = field(0.006, 2, (-4.4, -6.6, 6.9), "crack line")
     grain_z = field(0.004, 1, (6.1, 8.8, 2.7), "grain")
-    nodule_z = field(0.0007, 2, (-2.3, 7.9, -5.4), "nodule")
+    nodule_z = field(0.0005, 2, (-2.3, 7.9, -5.4), "nodule")
     lump_z = field(0.0035, 2, (4.8, -1.1, 9.7), "lump")
-    break_z = field(0.02, 1, (1.4, 3.6, -9.9), "crack break")
+    swell_z = field(0.018, 2, (-9.6, 1.8, 5.2), "swell")
 
     # --- time: the share of its final age the rust has reached ---
     onset = maximum(onset_in, 0.0)
@@ -111,12 +113,17 @@ def build():
 
     # --- the layer: thickness varies in blotches and gradients, thinner at the front ---
     variation = maximum(1.0 + blotch_z * 0.28, 0.2) * maximum(1.0 + gradient_z * 0.15, 0.3)
-    edge_taper = ramp(0.0, 0.004, front / length_scale) * 0.75 + 0.25
+    edge_taper = ramp(0.0, 0.008, front / length_scale) * 0.85 + 0.15
     young = maximum(thickness_in, 2.0e-5) * growth * 0.4
     plain = mix(young, thickness_in * growth * edge_taper, core)   # the layer without its variation
     thickness = mix(young, thickness_in * growth * edge_taper * variation, core)
     # A rust layer hides the metal below it by its thickness: 8 um hides about 63 %.
     cover = (1.0 - g.math("EXPONENT", thickness * (-1.0 / 8.0e-6))) * rust
+    # Ahead of the front the steel is tinted by a film of a few micrometres, fading over 12 mm:
+    # the rust's edge is a gradient, not the edge of a coat of paint.
+    halo = ramp(-0.012, 0.0, front / length_scale)
+    film = halo * halo * maximum(0.5 + blotch_z * 0.35, 0.0) * (1.0 - core) * visible
+    cover = maximum(cover, film * 0.35)
 
     # --- colour ---
     color = mix(FRESH, rust_color, g.math("SQRT", age_share))          # young rust is fresh orange
@@ -124,31 +131,28 @@ def build():
     color = mix(color, FRESH, maximum(tone * -1.0, 0.0))
     color = color * (1.0 - maximum(tone, 0.0) * 0.45)
     # Hue: orange and darker brown patches, the mixture of phases varying over millimetres.
-    color = mix(color, color * (1.35, 1.08, 0.72), ramp(0.3, 1.8, hue_z) * 0.55)
+    color = mix(color, color * (1.35, 1.08, 0.72), ramp(0.3, 1.8, hue_z) * 0.7)
+    color = mix(color, color * (1.2, 1.05, 0.85), ramp(0.0, 2.0, gradient_z) * 0.5)   # ochre over decimetres
     color = mix(color, color * (0.72, 0.64, 0.6), ramp(-0.4, -1.9, hue_z) * 0.5)
     # Lightness at three scales: 15-35 % of its mean over 10 cm (rust-look.md).
-    lightness = maximum(1.0 + blotch_z * -0.09, 0.4) * maximum(1.0 + speck_z * 0.07, 0.4) * \
-        maximum(1.0 + gradient_z * 0.09, 0.4)
+    lightness = maximum(1.0 + blotch_z * -0.14, 0.4) * maximum(1.0 + speck_z * 0.10, 0.4) * \
+        maximum(1.0 + gradient_z * 0.12, 0.4)
     color = color * lightness
     # Thick crust darker than a thin layer (cemented, the inner layer showing).
-    color = color * (1.0 - smoothstep(5.0e-5, 6.0e-4, thickness) * 0.25)
+    color = color * (1.0 - smoothstep(5.0e-5, 6.0e-4, thickness) * 0.15)
     # Deposits (seawater): a whitish scale over the oxide.
     color = mix(color, DEPOSIT, clamp01(deposit_in * (0.7 + blotch_z * 0.25)))
 
-    # --- heavy rust: plates with lifted edges and gaps between them, some spalled off ---
+    # --- heavy rust: laminar scale, flakes 2-20 mm that lift at their edges and fall off ---
     through = clamp01(through_in)
     rim = smoothstep(threshold * 0.55, threshold, through)             # thinned metal round a hole
     heavy = maximum(smoothstep(8.0e-5, 4.0e-4, thickness), rim) * core
-    ridge = 1.0 - g.math("ABSOLUTE", plate_z) * (1.0 / 2.5)            # 1 on the lines between plates
-    # The lines break off and vary in width: plates are parted here and there, not outlined.
-    parted = smoothstep(-0.3, 0.6, break_z) * heavy
-    gap_edge = 0.975 + break_z * 0.008
-    gap = smoothstep(gap_edge, gap_edge + 0.015, ridge) * parted
-    lip = smoothstep(0.84, gap_edge, ridge) * (1.0 - gap) * parted
-    spall = smoothstep(1.55, 1.8, spall_z) * heavy
+    flake = smoothstep(0.45, 0.75, plate_z) * heavy                     # where the top layer still lies
+    lifted = smoothstep(0.3, 0.55, plate_z) * (1.0 - smoothstep(0.55, 1.1, plate_z)) * heavy  # its edges curl up
+    spall = smoothstep(1.8, 2.1, spall_z) * heavy                       # fallen off: the dark inner layer
     lift = minimum(thickness * 1.2, 1.0e-3) * relief
-    color = color * (1.0 - gap * 0.6) * (1.0 + lip * 0.1)
-    color = mix(color, INNER, spall * 0.75)
+    color = color * (1.0 + flake * 0.1) * (1.0 - heavy * (1.0 - flake) * 0.12)
+    color = mix(color, INNER, spall * 0.6)
 
     # --- pits: craters, dark at the bottom, a red rim (pit density from the simulation) ---
     pit = clamp01(pit_in)
@@ -168,27 +172,30 @@ def build():
 
     # --- holes: where the metal is eaten through, ragged, with a darker rim ---
     hole = (through + front_z * (through_noise * 0.1)) > threshold
-    color = color * (1.0 - rim * 0.45)
+    color = mix(color * (1.0 - rim * 0.35), INNER, rim * 0.3)
 
     # --- over the steel ---
-    steel_grain = maximum(1.0 + grain_z * 0.015 + gradient_z * 0.04, 0.5)
+    # Weathered steel is tarnished unevenly: a little lighter and darker over centimetres.
+    steel_grain = maximum(1.0 + grain_z * 0.015 + blotch_z * 0.06 + gradient_z * 0.06, 0.5)
     base_color = mix(steel_color * steel_grain, color, cover)
-    rust_roughness = clamp01(0.86 + grain_z * 0.045 + speck_z * 0.02 + gap * 0.05 + rim * 0.04)
-    steel_rough = clamp01(steel_roughness + grain_z * 0.02 + gradient_z * 0.03)
+    rust_roughness = clamp01(0.9 + grain_z * 0.035 + speck_z * 0.015 + spall * 0.04 + rim * 0.04)
+    steel_rough = clamp01(steel_roughness + grain_z * 0.02 + blotch_z * 0.03 + gradient_z * 0.03)
     roughness = mix(steel_rough, rust_roughness, cover)
     metallic = steel_metallic * (1.0 - cover)
     # Porous rust sends most of its specular energy into the diffuse (seed 001 sect. 3.2): its
-    # dielectric specular is well under a smooth surface's.
-    specular = mix(0.5, 0.22 - clamp01(gap + spall + crater) * 0.1, cover)
+    # dielectric specular is well under a smooth surface's, and dry rust shows no sheen.
+    specular = mix(0.5, 0.15 - clamp01(spall + crater) * 0.07, cover)
 
     # The rust's top over the original surface; Relief scales all but its mean.
     top = plain - loss_in * growth + (thickness - plain) * relief
-    plates = lip * lift * 0.6 - (gap * thickness * 0.8 + spall * thickness * 0.7) * relief
-    # A crust is lumpy and grainy: nodules of 0.3-1 mm and lumps of a few mm, by its thickness.
-    grain = (nodule_z * 0.12 + lump_z * 0.16) * minimum(thickness, 1.5e-3) * relief
+    plates = flake * thickness * 0.4 * relief + lifted * lift * 0.6 - spall * thickness * 0.6 * relief
+    # A crust is lumpy: nodules of 0.3-1 mm, lumps of a few mm and swells of centimetres, by its thickness.
+    grain = (nodule_z * 0.06 + lump_z * 0.1 + swell_z * 0.2) * minimum(thickness, 1.5e-3) * relief
     pits = crater * pit_depth * -1.0 + pit_rim * pit_depth * 0.15
     cracks = crack_line * (thickness * 0.5 + 3.0e-4 * relief) * -1.0 + crack_rim * 1.0e-4 * relief
-    height = (top + plates + grain + pits + cracks + blister_in) * rust
+    # Bare steel is not smooth either: micrometres of pitting and grain.
+    steel_relief = (grain_z * 0.5 + speck_z * 0.5) * 4.0e-6 * relief
+    height = (top + plates + grain + pits + cracks + blister_in) * rust + steel_relief * (1.0 - rust)
 
     g.output("Base Color", COLOR, base_color)
     g.output("Roughness", FLOAT, roughness)

@@ -11,6 +11,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from node_graph import COLOR, FLOAT, Graph, mix  # noqa: E402
+from rust_look import WEATHERED_ROUGHNESS, WEATHERED_STEEL  # noqa: E402
 
 
 def build():
@@ -20,13 +21,13 @@ def build():
     end = g.input("End", FLOAT, 1.0)
     onset = g.input("Onset", FLOAT, 0.0, description="when the rust formed here")
     rusted = g.input("Rusted", FLOAT, 0.0, 0.0, 1.0, description="1 where the maps hold rust")
-    color = g.input("Base Color", COLOR, (0.36, 0.355, 0.35))
-    roughness = g.input("Roughness", FLOAT, 0.5, 0.0, 1.0)
+    color = g.input("Base Color", COLOR, WEATHERED_STEEL)
+    roughness = g.input("Roughness", FLOAT, WEATHERED_ROUGHNESS, 0.0, 1.0)
     metallic = g.input("Metallic", FLOAT, 1.0, 0.0, 1.0)
     height = g.input("Height", FLOAT, 0.0)
     opacity = g.input("Opacity", FLOAT, 1.0, 0.0, 1.0)
-    steel_color = g.input("Steel Color", COLOR, (0.36, 0.355, 0.35))
-    steel_roughness = g.input("Steel Roughness", FLOAT, 0.5, 0.0, 1.0)
+    steel_color = g.input("Steel Color", COLOR, WEATHERED_STEEL)
+    steel_roughness = g.input("Steel Roughness", FLOAT, WEATHERED_ROUGHNESS, 0.0, 1.0)
     steel_metallic = g.input("Steel Metallic", FLOAT, 1.0, 0.0, 1.0)
     formed = g.math("MAXIMUM", time > onset, (time < end) * -1.0 + 1.0, label="formed by Time")
     hidden = rusted * (1.0 - formed)

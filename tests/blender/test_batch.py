@@ -1,7 +1,10 @@
-"""batch.py, the headless command line, on a saved .blend (run as a separate Blender process)."""
+"""batch.py, the headless command line, on a saved .blend (run as a separate Blender process):
+fields, both models and their flags, the look flags, bad arguments and failed runs."""
 
+import json
 import math
 import os
+import shutil
 import subprocess
 import sys
 
@@ -329,6 +332,76 @@ def test_batch_atmospheric_bad_values_exit_2_and_save_nothing():
     ]
     for args, needle in cases:
         proc = _batch(source, *args)
+        assert proc.returncode == 2, (args, proc.returncode, proc.stderr[-800:])
+        assert needle in proc.stderr, (args, proc.stderr[-800:])
+    assert os.path.getmtime(source) == before, "nothing may be saved on error"
+
+
+# --- the look ----------------------------------------------------------------------------------
+
+def test_batch_look_reaches_the_objects_and_the_bake():
+    source = _saved_scene("batch_look_in.blend")
+    out = _fresh(os.path.join(ct.outdir(), "batch_look_out.blend"))
+    folder = os.path.join(ct.outdir(), "batch_look_maps")
+    shutil.rmtree(folder, ignore_errors=True)
+    proc = _batch(source, "--objects", "Torus", "--simulate", "seawater", "--iterations", "10", "--no-occluders",
+                  "--look-preset", "heavy SCALE", "--tone", "-0.3", "--uv-create", "--bake", folder,
+                  "--bake-resolution", "64", "--bake-formats", "png", "--save", out)
+    assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-2000:]
+    assert "'Torus': look: mill scale steel, relief 2, feature size 1.6×, tone -0.3" in proc.stdout, \
+        proc.stdout[-1500:]
+    expected = {"steel": "mill_scale", "relief": 2.0, "feature_scale": 1.6, "tone": -0.3}
+    with open(os.path.join(folder, "Torus_bake.json"), encoding="utf-8") as f:
+        baked = json.load(f)["settings"]["look"]
+    assert {k: baked[k] for k in expected} == expected, baked
+    bpy.ops.wm.open_mainfile(filepath=out)
+    torus, rock = bpy.data.objects["Torus"], bpy.data.objects["Rock"]
+    rust = ct.submodule("materials.rust")
+    assert rust.object_look(torus) == expected, rust.object_look(torus)
+    assert torus.corrode.look_steel == 'MILL_SCALE' and math.isclose(torus.corrode.look_tone, -0.3, rel_tol=1e-6)
+    assert torus[rust.STEEL_PROPERTY] == "mill_scale" and math.isclose(torus[rust.LOOK_PROPERTIES["relief"]], 2.0)
+    assert not rock.corrode.is_property_set("look_steel") and rust.STEEL_PROPERTY not in rock, "only the named objects"
+
+
+def test_batch_look_alone_keeps_the_settings_not_given():
+    source = _saved_scene("batch_look_only.blend")
+    bpy.ops.wm.open_mainfile(filepath=source)
+    bpy.data.objects["Torus"].corrode.look_tone = 0.4  # the artist's tone, left as it is
+    bpy.ops.wm.save_mainfile()
+    proc = _batch(source, "--objects", "Torus", "--steel", "machined", "--relief", "0", "--feature-scale", "20")
+    assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-2000:]
+    bpy.ops.wm.open_mainfile(filepath=source)
+    look = ct.submodule("materials.rust").object_look(bpy.data.objects["Torus"])
+    assert look == {"steel": "machined", "relief": 0.0, "feature_scale": 20.0, "tone": 0.4}, look
+
+
+def test_batch_look_flags_parse():
+    batch = ct.submodule("batch")
+    args = batch.parse(["--objects", "A", "--look-preset", "Fresh rust"])
+    assert args.look == {"preset": "Fresh rust", "settings": {}}, args.look
+    assert batch.parse(["--objects", "A", "--look-preset", "weathered-steel"]).look["preset"] == "Weathered steel"
+    args = batch.parse(["--objects", "A", "--show-rust", "--steel", "mill_scale", "--tone", "1"])
+    assert args.look == {"preset": None, "settings": {"steel": "mill_scale", "tone": 1.0}}, args.look
+    assert batch.parse(["--objects", "A", "--show-rust"]).look is None
+    # The ranges are the Look panel's own, which are corrode.sim.look's.
+    for flag, (key, setting, _) in batch.LOOK_NUMBERS.items():
+        assert batch._setting_range(setting) == ct.submodule("sim.look")._RANGES[key], flag
+
+
+def test_batch_bad_look_exits_2_and_saves_nothing():
+    source = _saved_scene("batch_look_bad.blend")
+    before = os.path.getmtime(source)
+    cases = [
+        (("--relief", "5"), "--relief must be between 0 and 4"),
+        (("--feature-scale", "0"), "--feature-scale must be between 0.05 and 20 (times the measured feature lengths)"),
+        (("--tone", "-2"), "--tone must be between -1 and 1"),
+        (("--tone", "nan"), "--tone must be between -1 and 1"),
+        (("--tone", "old"), "--tone"),
+        (("--steel", "chrome"), "--steel: invalid choice: 'chrome'"),
+        (("--look-preset", "Rusty"), "--look-preset 'Rusty': choose one of 'Fresh rust', 'Weathered steel'"),
+    ]
+    for args, needle in cases:
+        proc = _batch(source, "--objects", "Torus", "--show-rust", *args)
         assert proc.returncode == 2, (args, proc.returncode, proc.stderr[-800:])
         assert needle in proc.stderr, (args, proc.stderr[-800:])
     assert os.path.getmtime(source) == before, "nothing may be saved on error"

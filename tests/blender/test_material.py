@@ -2,9 +2,10 @@
 and materials build without duplicates, an Attribute node of type OBJECT reads the object custom
 properties the runs set (numbers and colours), and small deterministic Cycles renders
 (orthographic camera looking down, so every pixel is a known point) show rust only where it is,
-clean steel at Time = 0, the final state at Time = End, holes see-through, and the baked variant
-loading upright, agreeing with the attribute variant on the maps the native baker makes of the
-same rust, and cutting holes where its opacity map says."""
+clean steel at Time = 0, the final state at Time = End, the Look panel's settings taking effect
+at once, holes see-through, and the baked variant loading upright, agreeing with the attribute
+variant on the maps the native baker makes of the same rust, and cutting holes where its opacity
+map says."""
 
 import math
 import os
@@ -304,6 +305,25 @@ def test_rust_renders_where_it_is_and_time_sweeps_it():
     assert _diff(halfway, clean)[late].max() < 1e-3
 
 
+def test_look_settings_change_the_render_at_once():
+    """The Look panel's settings reach the render through the shown material, with no rebuild:
+    older tone darkens the rust, mill scale darkens the bare steel."""
+    rust = _rust()
+    obj, rusted = _painted_plate()
+    _scene()
+    rust.show(obj)
+    as_run = _render("look_as_run")
+    obj.corrode.look_tone = 1.0
+    older = _render("look_tone_older")
+    obj.corrode.look_steel = 'MILL_SCALE'
+    mill_scale = _render("look_mill_scale")
+    x, y, inside, outside = _regions()
+    assert older[inside].mean() < 0.8 * as_run[inside].mean(), (older[inside].mean(), as_run[inside].mean())
+    assert _diff(older, as_run)[outside].max() < 1e-3
+    assert mill_scale[outside].mean() < 0.5 * older[outside].mean(), (mill_scale[outside].mean(),
+                                                                       older[outside].mean())
+
+
 def test_time_counts_back_for_the_atmospheric_age():
     rust = _rust()
     obj, rusted = _painted_plate(counts_back=True)
@@ -427,7 +447,7 @@ def _srgb(linear):
     return np.where(linear <= 0.0031308, 12.92 * linear, 1.055 * np.power(linear, 1 / 2.4) - 0.055)
 
 
-STEEL_RGB, STEEL_ROUGHNESS = (0.36, 0.355, 0.35), 0.5
+STEEL_RGB, STEEL_ROUGHNESS = (0.23, 0.215, 0.20), 0.55
 
 
 def _maps(folder, rust_rgb=RUST_RGB, hole_left=False):

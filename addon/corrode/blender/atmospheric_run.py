@@ -3,7 +3,8 @@
     CORRODE_OT_simulate (ui/operators.py; invoke -> worker thread + modal timer, or execute)
       -> AtmosphericRun.prepare()  reads the evaluated mesh with the UVs of every triangle corner
                                    (render UV map), the painted masks (vertex groups
-                                   corrode_scratch / corrode_grease -> k_str / k_gr), the galvanic
+                                   corrode_scratch / corrode_grease -> k_str / k_gr, corrode_wet ->
+                                   k_wet, where the steel stays wet), the galvanic
                                    partners and, optionally, the occluders (mesh_io, bpy)
       -> AtmosphericRun.run()      corrode.sim.simulate_atmospheric (seed 001's texel walk and the
                                    look's state), then corrode.sim.look.vertex_look (no bpy)
@@ -38,6 +39,8 @@ MAP_IMAGE_PREFIX = naming.MAP_IMAGE_PREFIX
 REPORT_KEY = naming.REPORT_KEY
 SCRATCH_GROUP = naming.SCRATCH_GROUP
 GREASE_GROUP = naming.GREASE_GROUP
+WET_GROUP = naming.WET_GROUP
+WETNESS_FACTOR = 4.0  # k_wet at weight 1: a lower edge that stays wet four times as long
 map_image_name = naming.map_image_name
 
 
@@ -58,6 +61,12 @@ def scratch_factors(weights, strength):
     return (1.0 + w * (float(strength) - 1.0)).astype(np.float32)
 
 
+def wetness_factors(weights, factor=WETNESS_FACTOR):
+    """k_wet >= 1 per vertex from the painted weights: 1 + w (factor - 1)."""
+    w = np.clip(np.asarray(weights, dtype=np.float64), 0.0, 1.0)
+    return (1.0 + w * (float(factor) - 1.0)).astype(np.float32)
+
+
 def grease_factors(weights, factor):
     """k_gr in (0, 1] per vertex from the painted weights: 1 - w (1 - factor)."""
     w = np.clip(np.asarray(weights, dtype=np.float64), 0.0, 1.0)
@@ -68,14 +77,16 @@ class AtmosphericRun(SimulationRun):
     kind = "atmospheric"
 
     def __init__(self, object_name, vertices, triangles, sim_kwargs, occluders, uvs,
-                 scratch=None, grease=None, partners=()):
+                 scratch=None, grease=None, partners=(), wetness=None):
         super().__init__(object_name, vertices, triangles, sim_kwargs, occluders)
         self.uvs = uvs
         self.scratch = scratch
         self.grease = grease
+        self.wetness = wetness
         self.partners = list(partners)
         self.result = None
         self.appearance = None
+        self.look = None  # the object's look settings (materials.rust.object_look), for the vertex look
 
     # --- main thread ---------------------------------------------------------------------
 
@@ -91,6 +102,7 @@ class AtmosphericRun(SimulationRun):
         vertices, triangles, uvs = mesh_io.read_evaluated_with_uvs(obj, depsgraph)
         scratch = mesh_io.read_vertex_weights(obj, SCRATCH_GROUP)
         grease = mesh_io.read_vertex_weights(obj, GREASE_GROUP)
+        wet = mesh_io.read_vertex_weights(obj, WET_GROUP)
         partners = []
         for partner in partner_objects:
             if partner.type != 'MESH' or partner == obj:
@@ -101,10 +113,15 @@ class AtmosphericRun(SimulationRun):
         occluders = []
         if use_occluders:
             occluders = mesh_io.read_occluders(context.view_layer, depsgraph, exclude=(obj,))
-        return cls(obj.name, vertices, triangles, sim_kwargs, occluders, uvs,
-                   scratch=None if scratch is None else scratch_factors(scratch, scratch_strength),
-                   grease=None if grease is None else grease_factors(grease, grease_factor),
-                   partners=partners)
+        run = cls(obj.name, vertices, triangles, sim_kwargs, occluders, uvs,
+                  scratch=None if scratch is None else scratch_factors(scratch, scratch_strength),
+                  grease=None if grease is None else grease_factors(grease, grease_factor),
+                  wetness=None if wet is None else wetness_factors(wet),
+                  partners=partners)
+        from ..materials import rust
+
+        run.look = rust.object_look(obj)
+        return run
 
     def commit(self, objects):
         """Write the attributes, the map images and the report; returns the attribute names."""
@@ -183,7 +200,7 @@ class AtmosphericRun(SimulationRun):
     def _simulate(self, sim):
         partners = [{k: p[k] for k in ("vertices", "triangles", "nobility")} for p in self.partners]
         result = sim.simulate_atmospheric(
-            self.vertices, self.triangles, self.uvs, scratch=self.scratch, grease=self.grease,
+            self.vertices, self.triangles, self.uvs, scratch=self.scratch, grease=self.grease, wetness=self.wetness,
             partners=partners, occluders=self.occluders, progress=self._progress, **self.sim_kwargs)
         if self._cancel.is_set():
             raise sim.Cancelled("cancelled")
@@ -199,7 +216,7 @@ class AtmosphericRun(SimulationRun):
             raise ValueError(f"the texel maps have shapes {sorted(shapes)}, expected one (H, W)")
         if np.shape(result["color"]) != (n, 3):
             raise ValueError(f"colour has shape {np.shape(result['color'])}, expected ({n}, 3)")
-        appearance = sim.look.vertex_look(self.vertices, result)
+        appearance = sim.look.vertex_look(self.vertices, result, look=self.look)
         self.result, self.appearance = result, appearance
 
     def _discard(self):

@@ -115,8 +115,9 @@ class BakeRun(SimulationRun):
             export_material.show_export(obj, self.maps)
         else:
             rust.show_baked(obj, self.maps)
+        # The look baked into the maps: the Look panel says when the object's has changed since.
         report = {"seconds": round(self.seconds, 3), "resolution": int(self.sim_kwargs["resolution"]),
-                  "folder": self.sim_kwargs["directory"]}
+                  "folder": self.sim_kwargs["directory"], "look": dict(self.sim_kwargs["look"])}
         seen = set()
         for kind, path in self.maps.items():  # one entry per file ("exr" aliases "layers")
             if path not in seen:

@@ -10,7 +10,7 @@ with currents numbered from 1 in the order of Object.corrode.currents. A seawate
 (corrode.simulate, Seawater model) writes SEAWATER_ATTRIBUTES, the shape key BLISTER_SHAPE_KEY and
 the image "Corrode History <object>"; an atmospheric run writes ATMOSPHERIC_ATTRIBUTES, the packed
 images "Corrode Maps <object> loss|oxides|surface" (MAP_IMAGES) and the report
-Object.corrode[REPORT_KEY], and reads the painted vertex groups SCRATCH_GROUP and GREASE_GROUP.
+Object.corrode[REPORT_KEY], and reads the painted vertex groups SCRATCH_GROUP, GREASE_GROUP and WET_GROUP.
 """
 
 import re
@@ -164,6 +164,7 @@ REPORT_KEY = "atmospheric_report"  # ID property on Object.corrode: the last run
 # Painted vertex groups: weight 1 is a scratch (rust starts more often) or grease (less often).
 SCRATCH_GROUP = "corrode_scratch"
 GREASE_GROUP = "corrode_grease"
+WET_GROUP = "corrode_wet"  # weight 1: the steel stays wet there (time of wetness), corrodes faster
 
 
 def map_image_name(object_name, kind):

@@ -39,6 +39,7 @@ class SeawaterRun(SimulationRun):
         self.plot_path = plot_path
         self.result = None
         self.appearance = None
+        self.look = None  # the object's look settings (materials.rust.object_look), for the vertex look
 
     # --- main thread ---------------------------------------------------------------------
 
@@ -63,8 +64,10 @@ class SeawaterRun(SimulationRun):
             if muted:
                 key.mute = False
                 context.view_layer.update()
-        return cls(obj.name, vertices, triangles, sim_kwargs, occluders,
-                   blister_displacement=blister_displacement, plot_path=plot_path)
+        run = cls(obj.name, vertices, triangles, sim_kwargs, occluders,
+                  blister_displacement=blister_displacement, plot_path=plot_path)
+        run.look = _object_look(obj)
+        return run
 
     def commit(self, objects):
         """Write the plot, the attributes and the shape key; returns the attribute names."""
@@ -160,11 +163,17 @@ class SeawaterRun(SimulationRun):
                 raise ValueError(f"layer {layer} has shape {array.shape} or non-finite values")
         if np.shape(result["color"]) != (n, 3):
             raise ValueError(f"colour has shape {np.shape(result['color'])}, expected ({n}, 3)")
-        appearance = sim.look.vertex_look(self.vertices, result)
+        appearance = sim.look.vertex_look(self.vertices, result, look=self.look)
         self.result, self.appearance = result, appearance
 
     def _discard(self):
         self.result = self.appearance = None
+
+
+def _object_look(obj):
+    from ..materials import rust
+
+    return rust.object_look(obj)
 
 
 def _blister_key(obj):

@@ -25,7 +25,9 @@ so the mesh's own materials come back when it is hidden.
 What is per object (the run's end, whether its age counts back, the layer's growth, the scale to
 metres, the look's settings) are object custom properties the runs and show() set
 (set_run_properties, set_look_properties), read by Attribute nodes of type OBJECT, so one material
-serves objects of any size, either model and any look. docs/material.md has the whole story.
+serves objects of any size, either model and any look. The look's settings come from the Look
+panel (Object.corrode.look_*, ui/look_properties.py), whose every change rewrites them at once.
+docs/material.md has the whole story.
 """
 
 import json
@@ -120,20 +122,30 @@ def write_color(mesh, rgb, age):
 
 
 def object_look(obj):
-    """The look's settings of `obj` (corrode.sim.look.look_settings keys), from its properties."""
+    """The look's settings of `obj` (corrode.sim.look.look_settings keys): Object.corrode's look_*
+    settings where they were given, else the object's look properties (a file saved before those
+    settings), else corrode.sim.look.LOOK_DEFAULTS."""
     from ..sim import look
 
     settings = dict(look.LOOK_DEFAULTS)
-    for key, prop in LOOK_PROPERTIES.items():
-        if prop in obj:
-            settings[key] = float(obj[prop])
+    settings.update(_property_look(obj))
+    settings.update(obj.corrode.assigned_look())
+    return settings
+
+
+def _property_look(obj):
+    """The look settings held in the object's custom properties (those it has)."""
+    from ..sim import look
+
+    settings = {key: float(obj[prop]) for key, prop in LOOK_PROPERTIES.items() if prop in obj}
     if obj.get(STEEL_PROPERTY) in look.STEEL_CONDITIONS:
         settings["steel"] = obj[STEEL_PROPERTY]
     return settings
 
 
 def set_look_properties(obj, settings):
-    """The object properties the material reads for the look (settings: look_settings keys)."""
+    """The object properties the material reads for the look (settings: look_settings keys);
+    Object.corrode's look_* settings follow, so the panel shows what the material draws."""
     from ..sim import look
 
     settings = look.look_settings(settings)
@@ -144,6 +156,7 @@ def set_look_properties(obj, settings):
     obj[STEEL_COLOR_PROPERTY] = list(color)
     obj[STEEL_ROUGHNESS_PROPERTY] = roughness
     obj[STEEL_METALLIC_PROPERTY] = metallic
+    obj.corrode.set_look(settings)
 
 
 def _ensure_object_properties(obj):
@@ -584,9 +597,20 @@ def _corrode_materials(obj):
     return materials
 
 
-def is_shown(obj):
-    materials = _corrode_materials(obj)
+def _shows_one_of(obj, materials):
+    materials = set(materials) - {None}
     return bool(materials) and any(s.link == 'OBJECT' and s.material in materials for s in obj.material_slots)
+
+
+def is_shown(obj):
+    return _shows_one_of(obj, _corrode_materials(obj))
+
+
+def shows_baked_maps(obj):
+    """Whether the object shows its baked maps (the Corrode Rust material on them or the export one)."""
+    from .export_material import find_export_material
+
+    return _shows_one_of(obj, (find_baked_material(obj), find_export_material(obj)))
 
 
 def time_socket(material):

@@ -79,7 +79,7 @@ def expected_loss(corrosivity, years):
 
 def simulate_atmospheric(vertices, triangles, uvs, *, years, corrosivity="C3", thickness=1.2e-3,
                          start_points=5, mode="uniform", pitting_factor=10, pit_share=0.05,
-                         resolution=1024, scratch=None, grease=None, nobility="carbon steel",
+                         resolution=1024, scratch=None, grease=None, wetness=None, nobility="carbon steel",
                          partners=(), occluders=(), k_ext=50, contact_tolerance=None,
                          max_galvanic_factor=20, aeration=True, aeration_distance=None,
                          aeration_jump=0.25, aeration_rays=32, add_start_points=True, time_step=1.0, seed=0,
@@ -111,6 +111,9 @@ def simulate_atmospheric(vertices, triangles, uvs, *, years, corrosivity="C3", t
     scratch: per-vertex k_str >= 1, painted scratches that attract starting points; grease:
         per-vertex k_gr in (0, 1], greasy films that repel them (sect. 3.1). None: 1 everywhere.
         A face takes the mean of its corners.
+    wetness: per-vertex k_wet in [1, 16], how much longer the steel stays wet there (a lower
+        edge, a ledge that holds water; ISO 9223's time of wetness): the local corrosion rate's
+        factor, so the law's mass goes there first. None: 1 everywhere.
     nobility: this object's metal, a name of galvanic_series() (case-insensitive; also "steel",
         "iron", "mild steel", "aluminum", "stainless") or a number (its position in the series).
     partners: other metal objects that may touch this one, dicts {"vertices", "triangles",
@@ -176,12 +179,13 @@ def simulate_atmospheric(vertices, triangles, uvs, *, years, corrosivity="C3", t
     }
     scratch = check.vertex_factor(scratch, v.shape[0], "scratch", low=1)
     grease = check.vertex_factor(grease, v.shape[0], "grease", low=0, low_open=True, high=1)
+    wetness = check.vertex_factor(wetness, v.shape[0], "wetness", low=1, high=16)
     partner_list = check.partners(partners, _native.metal_nobility)
     occluder_list = check.occluders(occluders)
     threads = 0 if threads is None else check.integer(threads, "threads", low=1, high=1024)
     check.callback(progress)
     result = _native.simulate_atmospheric(v, t, uv, options, law, scratch, grease, partner_list,
-                                          occluder_list, threads, progress)
+                                          occluder_list, threads, progress, wetness=wetness)
     out = dict(result["vertex"])
     out["color"] = np.stack([out.pop(f"color_{c}") for c in "rgb"], axis=1)
     out["maps"] = result["maps"]

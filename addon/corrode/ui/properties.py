@@ -7,8 +7,9 @@ model Simulate runs, the preview and Live Preview (live_preview, live_preview_ru
 preview_mode.py). The model settings come from two mixins, so every property keeps its flat
 path Object.corrode.<name> and saved .blend files load unchanged:
 seawater_properties.SeawaterSettings (corrode.sim.simulate_seawater, seed 000) and
-atmospheric_properties.AtmosphericSettings (corrode.sim.simulate_atmospheric, seed 001), and the
-bake settings from bake_properties.BakeSettings (corrode.bake).
+atmospheric_properties.AtmosphericSettings (corrode.sim.simulate_atmospheric, seed 001), the
+bake settings from bake_properties.BakeSettings (corrode.bake) and the look of the rust from
+look_properties.LookSettings (corrode.sim.look: bare steel, relief, feature size, tone).
 
 A current may be linked to an arrow empty: its world +Z axis (the way a SINGLE_ARROW empty
 points) is then the current's direction at run time.
@@ -28,6 +29,7 @@ from ..blender import naming
 from . import atmospheric_properties
 from .atmospheric_properties import AtmosphericSettings
 from .bake_properties import BakeSettings
+from .look_properties import LookSettings
 from .seawater_properties import SeawaterSettings
 
 # Kept importable from here: tests/blender/test_atmospheric.py reads ui.properties.METALS.
@@ -153,7 +155,7 @@ MODELS = (
 )
 
 
-class CorrodeObjectSettings(SeawaterSettings, AtmosphericSettings, BakeSettings, PropertyGroup):
+class CorrodeObjectSettings(SeawaterSettings, AtmosphericSettings, BakeSettings, LookSettings, PropertyGroup):
     """Everything Corrode keeps on an object: the shared settings here, the models' in the mixins."""
 
     seed: IntProperty(name="Seed", default=0, min=0, description="Seed of the salt noise and sample jitter")

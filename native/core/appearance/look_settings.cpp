@@ -10,8 +10,8 @@ namespace corrode {
 
 SteelLook steel_look(SteelCondition condition) {
   switch (condition) {
-    case SteelCondition::Weathered:  // grey 100-150 in photographs, roughness 0.35-0.6 (rust-look.md)
-      return {{0.36, 0.355, 0.35}, 0.5, 1.0};
+    case SteelCondition::Weathered:  // tarnished grey 100-150 in photographs, roughness 0.35-0.6 (rust-look.md)
+      return {{0.23, 0.215, 0.20}, 0.55, 1.0};
     case SteelCondition::Machined:
       return {iron_f0(), 0.3, 1.0};
     case SteelCondition::MillScale:  // blue-black 50-75, roughness 0.5-0.7 (rust-look.md)

@@ -13,7 +13,7 @@ namespace corrode {
 
 // Bare steel (rust-look.md): outdoors it is never a mirror.
 enum class SteelCondition {
-  Weathered,  // exposed, corroded steel: grey, roughness 0.5
+  Weathered,  // exposed, tarnished steel: grey, roughness 0.55
   Machined,   // bright machined or ground steel: iron's reflectance (Johnson & Christy), roughness 0.3
   MillScale,  // hot-rolled steel's blue-black oxide skin: roughness 0.6, half metallic
 };

@@ -26,10 +26,14 @@ LinearRgb rust_color(const PhaseShares& shares, const RustCircumstances& c) {
   const double age = std::max(0.0, c.age_years);
   color = mix(color, akaganeite_color(), 0.5 * std::clamp(c.chloride, 0.0, 1.0));
   color = mix(color, ferrihydrite_color(), 0.7 * std::exp(-age / 0.5));
-  // Cemented, compacted rust: lightness falls to about a sixth over ten years, chroma to a third.
-  const double value = 0.16 + 0.84 * std::exp(-age / 2.2);
+  // Cemented, compacted rust: lightness falls to a little over a quarter in a few years (Munsell
+  // value about 5 fresh, 3 after a few years, 2 after ten: rust-look.md), its hue turns redder
+  // and its chroma drops a little; the fitted constants put the expert readings' middle ranges.
   const double grey = 0.2126 * color.r + 0.7152 * color.g + 0.0722 * color.b;
-  color = mix(color, LinearRgb{grey, grey, grey}, 0.55 * (1.0 - std::exp(-age / 4.0)));
+  color = mix(color, LinearRgb{grey, grey, grey}, 0.15 * (1.0 - std::exp(-age / 4.0)));
+  const double redder = 0.5 * (1.0 - std::exp(-age / 3.0));
+  color = {color.r * (1 + 0.18 * redder), color.g * (1 - 0.12 * redder), color.b * (1 - 0.28 * redder)};
+  const double value = 0.28 + 0.72 * std::exp(-age / 2.0);
   const double shelter = 1.0 - 0.25 * std::max(0.0, -std::clamp(c.up, -1.0, 1.0));
   return color * (value * shelter);
 }

@@ -20,8 +20,9 @@ struct RustCircumstances {
 };
 
 // The rust's colour: its phases' powder colours mixed by share; fresh rust is ferrihydrite-orange
-// in its first months; it darkens and loses chroma as it ages and cements (Munsell value about 5
-// when fresh, 3 after a few years, 2 after ten: rust-look.md), more on undersides.
+// in its first months; it darkens, reddens and loses a little chroma as it ages and cements
+// (Munsell value about 5 when fresh, 3 after a few years, 2 after ten: rust-look.md), undersides
+// darker still.
 LinearRgb rust_color(const PhaseShares& shares, const RustCircumstances& circumstances);
 
 // Thickness of the rust layer per thickness of metal lost: the phases' Pilling-Bedworth ratios

@@ -14,7 +14,8 @@
 namespace corrode {
 
 struct VertexRustState {
-  std::vector<float> color;      // 3N, linear RGB: the rust's own colour (clean vertices: fresh rust's)
+  std::vector<float> color;      // 3N, linear RGB: the rust's own colour (clean vertices near rust: the
+                                 // nearby rust's, farther: fresh rust's)
   std::vector<float> thickness;  // N, metres of rust layer
   std::vector<float> front;      // N, metres to the front along the surface, > 0 on rust (kFrontDistanceCap)
 };

@@ -66,7 +66,8 @@ TEST(PbrBake, WritesEveryFileOfTheContractAndAReport) {
   EXPECT_EQ(result.files.size(), expected.size());
   EXPECT_EQ(result.covered_texels, 32u * 32u);
   EXPECT_GT(result.rust_texels, 200u);
-  EXPECT_LT(result.height_min, -0.9e-4);
+  EXPECT_GT(result.height_max, 1e-4);  // the rust stands proud of the steel
+  EXPECT_LT(result.height_min, result.height_max);
   std::ifstream report(folder.path / "plate_bake.json");
   std::stringstream text;
   text << report.rdbuf();

@@ -9,8 +9,9 @@
 # OUTDIR/corrode_tab.png (plus corrode_running.png and corrode_preview.png), then runs the
 # seawater simulate modally and saves OUTDIR/corrode_seawater.png, then the atmospheric model on a
 # bolt over a plate (OUTDIR/corrode_atmospheric.png); then, in a second Blender, ui_preview_test.py
-# turns Live Preview on (OUTDIR/corrode_live_preview.png, corrode_live_final.png); tracebacks from
-# the panels' draw fail it.
+# turns Live Preview on (OUTDIR/corrode_live_preview.png, corrode_live_final.png); ui_undo_test.py
+# checks the undo steps; ui_look_test.py draws the Look panel and applies a preset
+# (OUTDIR/corrode_look.png); tracebacks from the panels' draw fail it.
 # Prints one line per check and "N passed, M failed"; exits 1 on any failure.
 # Needs: Xvfb (package xvfb) and an OpenGL 3.3 capable Mesa (llvmpipe is enough).
 set -u
@@ -35,7 +36,7 @@ cleanup() {
 }
 trap cleanup EXIT
 corrode_user_env "$USERDIR"
-rm -f "$OUTDIR/ui_result.json" "$OUTDIR/ui_preview_result.json" "$OUTDIR"/corrode_*.png
+rm -f "$OUTDIR/ui_result.json" "$OUTDIR/ui_preview_result.json" "$OUTDIR/ui_look_result.json" "$OUTDIR"/corrode_*.png
 
 if ! corrode_install "$BLENDER" "$ZIP" "$OUTDIR/ui_install.log"; then
   echo "FAIL install: could not install and enable $ZIP (see $OUTDIR/ui_install.log)"
@@ -67,10 +68,11 @@ fi
 # --enable-event-simulate lets the script press Ctrl+Tab and Esc (window.event_simulate).
 # One Blender per script, each with its own log: ui_test.py (the tab, the runs, the bake), then
 # ui_preview_test.py (Live Preview; OUTDIR/ui_preview_test.log), then ui_undo_test.py (one undo step
-# per modal run; OUTDIR/ui_undo_test.log). CORRODE_UI_SCRIPTS picks others.
+# per modal run; OUTDIR/ui_undo_test.log), then ui_look_test.py (the Look panel and a preset;
+# OUTDIR/ui_look_test.log). CORRODE_UI_SCRIPTS picks others.
 passed=0
 failed=0
-for script in ${CORRODE_UI_SCRIPTS:-ui_test.py ui_preview_test.py ui_undo_test.py}; do
+for script in ${CORRODE_UI_SCRIPTS:-ui_test.py ui_preview_test.py ui_undo_test.py ui_look_test.py}; do
   log="$OUTDIR/${script%.py}.log"
   DISPLAY=":$display" timeout "$TIMEOUT" "$BLENDER" --window-geometry 0 0 1600 900 \
     --enable-event-simulate --python-exit-code 1 -P "$HERE/$script" -- --outdir "$OUTDIR" > "$log" 2>&1
@@ -87,9 +89,9 @@ for script in ${CORRODE_UI_SCRIPTS:-ui_test.py ui_preview_test.py ui_undo_test.p
   done < <(grep -E '^UI-CHECK ' "$log")
   # A panel whose draw() raises still shows (half drawn) and the test goes on: count the
   # tracebacks that came from the add-on's panels as a failure of their own.
-  panel_errors=$(grep -c 'corrode/ui/panels.py\|corrode/ui/preview_mode.py' "$log" || true)
+  panel_errors=$(grep -c 'corrode/ui/[a-z_]*panels.py\|corrode/ui/preview_mode.py' "$log" || true)
   if [ "${panel_errors:-0}" -gt 0 ]; then
-    echo "FAIL panels draw without errors ($script): $panel_errors traceback line(s) from ui/panels.py in $log"
+    echo "FAIL panels draw without errors ($script): $panel_errors traceback line(s) from ui/*panels.py in $log"
     failed=$((failed + 1))
   else
     echo "PASS panels draw without errors ($script)"

@@ -38,6 +38,8 @@ void validate(const AtmosphericSettings& s) {
   // The walk takes galvanic factors up to 1e4 (corrosion_walk.cpp): a larger clamp would fail
   // there, after the contact search, only when a small part touches a huge nobler one.
   require(s.galvanic.max_factor >= 1 && s.galvanic.max_factor <= 1e4, "max galvanic factor must be in [1, 1e4]");
+  for (const float k : s.wetness)
+    require(std::isfinite(k) && k >= 1 && k <= 16, "every wetness factor must be in [1, 16]");
 }
 
 Progress::Span span(Progress& p, double a, double b, const char* stage) { return Progress::Span(p, a, b, stage); }
@@ -49,6 +51,8 @@ AtmosphericResult simulate_atmospheric(const SurfaceMesh& mesh, std::span<const 
                                        const std::vector<SurfaceMesh>& occluders,
                                        const AtmosphericSettings& s, Progress& progress) {
   validate(s);
+  if (!s.wetness.empty() && s.wetness.size() != mesh.vertex_count())
+    throw InvalidInput("wetness must have one value per vertex");
   WalkSettings walk;
   walk.years = s.years;
   walk.thickness = s.thickness;
@@ -105,6 +109,7 @@ AtmosphericResult simulate_atmospheric(const SurfaceMesh& mesh, std::span<const 
   field_settings.susceptibility_spread = s.delta_spread;
   field_settings.pit_share = s.pitting ? s.pit_share : 0.0;
   field_settings.seed = s.seed;
+  field_settings.wetness = s.wetness;
   const TexelFields fields(mesh, surface, field_settings);
   walk.fields = &fields;
   WalkResult w = run_corrosion_walk(surface, sampler, s.law, walk, span(progress, 0.4, 0.93, "random walk"));
@@ -189,7 +194,7 @@ AtmosphericResult simulate_atmospheric(const SurfaceMesh& mesh, std::span<const 
     maps.channels[kThrough] = maps.channels[kHole];
     const double texel_size = std::sqrt(surface.total_area() / static_cast<double>(std::max<std::size_t>(count, 1)));
     through_field(maps.channels[kThrough], thinned, maps.channels[kCoverage], maps.width, maps.height,
-                  kHoleSmoothing / texel_size);
+                  kHoleSmoothing / texel_size, texel_size * texel_size);
   }
   out_span.report(0.5);
 

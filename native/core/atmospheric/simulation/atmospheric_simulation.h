@@ -38,6 +38,7 @@ struct AtmosphericSettings {
   double delta_spread = 0.5;        // δ = h U, U uniform in [1 - s, 1 + s]
   std::vector<float> scratch;       // per vertex k_str >= 1 (empty: 1); a face takes its corners' mean
   std::vector<float> grease;        // per vertex k_gr in (0, 1] (empty: 1)
+  std::vector<float> wetness;       // per vertex k_wet in [1, 16] (empty: 1): the local rate's factor where water stays
   double k_ext = 50;                // start-point factor on contact and unevenly aerated faces
   GalvanicSettings galvanic;        // this object's nobility, contact tolerance, factor clamp
   AerationSettings aeration;        // distance (0: auto), jump, rays

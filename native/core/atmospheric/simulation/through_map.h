@@ -4,7 +4,9 @@
 // hole is where the walk's holes fill the surroundings (their share, smoothed over 0.6 mm, above
 // one half), and its edge is that field's contour, the same at any resolution. Below that, the
 // metal thinned round the holes: 0.45 x loss / thickness, which alone never opens a hole but marks
-// the rim the look darkens. The walk's own holes (its mass balance, the report) are untouched.
+// the rim the look darkens. Metal cannot hang in a hole: a scrap of it that holes enclose on every
+// side and smaller than kLooseScrap falls out. The walk's own holes (its mass balance, the
+// report) are untouched.
 #pragma once
 
 #include <vector>
@@ -13,11 +15,13 @@ namespace corrode {
 
 inline constexpr double kHoleSmoothing = 0.6e-3;  // metres: the Gaussian's sigma
 inline constexpr float kThinnedShare = 0.45f;     // loss / thickness's weight below the holes
+inline constexpr double kLooseScrap = 30e-6;       // m^2: enclosed scraps below this fall out
 
 // through (width x height, image order) holds the walk's hole indicator (1 through, 0 not) on the
 // surface and `thinned` its loss / thickness; coverage is 1 on the surface, 0 off it. Makes
 // through max(smoothed indicator, kThinnedShare x thinned), the taps off the surface left out.
+// texel_area: m^2 a texel stands for (the scraps' size).
 void through_field(std::vector<float>& through, const std::vector<float>& thinned, const std::vector<float>& coverage,
-                   int width, int height, double sigma_texels);
+                   int width, int height, double sigma_texels, double texel_area);
 
 }  // namespace corrode

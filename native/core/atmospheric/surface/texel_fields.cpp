@@ -48,6 +48,7 @@ TexelFields::TexelFields(const SurfaceMesh& mesh, const TexelSurface& surface, c
     : low_(1 - s.susceptibility_spread), step_(2 * s.susceptibility_spread / 127) {
   const std::size_t n = surface.count();
   cells_.resize(n);
+  if (!s.wetness.empty()) wet_.resize(n);
   // The seed moves the fields by metres, so two seeds give unrelated patterns.
   Random random(s.seed, 0x7e1f);
   const Vec3 shift{random.uniform() * 40 - 20, random.uniform() * 40 - 20, random.uniform() * 40 - 20};
@@ -68,6 +69,11 @@ TexelFields::TexelFields(const SurfaceMesh& mesh, const TexelSurface& surface, c
         if ((site + 0.8 * cluster) / std::sqrt(1 + 0.64) > pit_threshold) cell |= 0x80;
       }
       cells_[k] = cell;
+      if (!s.wetness.empty()) {
+        double k_wet = 0;
+        for (int c = 0; c < 3; ++c) k_wet += std::max(0.0f, b[c]) * s.wetness[tri[c]];
+        wet_[k] = static_cast<std::uint8_t>(std::clamp(std::lround(16 * std::log2(std::max(1.0, k_wet))), 0l, 64l));
+      }
     }
   });
 }

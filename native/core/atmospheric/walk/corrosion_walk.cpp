@@ -176,9 +176,9 @@ class Walk {
     return delta_at(cell_[i].loss, pit, walk_random_.uniform(), susceptibility(i));
   }
   // δ's random factor U (seed 001: uniform around 1). With the texel fields, the place's
-  // susceptibility (spread s, correlated over millimetres) times a visit's own draw (spread s/2);
-  // without, the visit's draw alone.
-  double susceptibility(std::size_t i) const { return s_.fields ? s_.fields->susceptibility(i) : 1.0; }
+  // susceptibility (spread s, correlated over millimetres) and wetness times a visit's own draw
+  // (spread s/2); without, the visit's draw alone.
+  double susceptibility(std::size_t i) const { return s_.fields ? s_.fields->rate(i) : 1.0; }
   double delta_at(double loss, bool pit, double uniform, double susceptibility) const {
     const LossScale& k = loss_scale_[pit ? 1 : 0];
     const double mass = loss * k.mass_per_loss;  // w(t_local) by definition of t_local
