@@ -28,10 +28,11 @@ a .blend, headless.
 --simulate MODEL
                 grow rust with MODEL (corrode.simulate). seawater writes rust_magnetite,
                 rust_hematite, rust_blister (height, m), rust_deposit, rust_pit, rust_crack,
-                rust_age, rust_color, rust_roughness, rust_metallic, rust_porosity; atmospheric
+                rust_age, rust_loss, rust_thickness, rust_front, rust_color, rust_roughness,
+                rust_metallic (and with a UV map its texel maps); atmospheric
                 (on the object's UV map) writes rust_loss (m), rust_hole, rust_magnetite,
-                rust_hematite, rust_goethite, rust_lepidocrocite, rust_maghemite, rust_porosity,
-                rust_roughness, rust_age (years), rust_color, rust_metallic and packs the texel
+                rust_hematite, rust_goethite, rust_lepidocrocite, rust_maghemite, rust_thickness,
+                rust_front, rust_roughness, rust_age (years), rust_color, rust_metallic and packs the texel
                 maps as the images "Corrode Maps <object> loss|oxides|surface"
 --iterations N  derivation steps of the seawater model (default: the object's setting, 69)
 --frequency F   how often the current changes, seed 000 Table 1: 1, 1/2 or 1/3

@@ -7,6 +7,7 @@
 
 #include "core/mesh/mesh_arrays.h"
 #include "core/util/errors.h"
+#include "core/util/release_storage.h"
 
 namespace corrode::python {
 
@@ -89,6 +90,26 @@ std::vector<SurfaceMesh> meshes_from_pairs(const std::vector<MeshPair>& pairs, c
 py::array_t<float> to_numpy(std::span<const float> values) {
   py::array_t<float> out(static_cast<py::ssize_t>(values.size()));
   std::copy(values.begin(), values.end(), out.mutable_data());
+  return out;
+}
+
+FloatArray float_array(const py::object& values, const std::string& name) {
+  FloatArray array = FloatArray::ensure(values);
+  if (!array) throw InvalidInput(name + " must be an array of numbers");
+  return array;
+}
+
+py::dict texel_maps_dict(TexelImage& image) {
+  py::dict out;
+  const auto h = static_cast<py::ssize_t>(image.height), w = static_cast<py::ssize_t>(image.width);
+  for (std::size_t c = 0; c < image.channel_names.size(); ++c) {
+    py::array_t<float> plane({h, w});
+    std::vector<float>& values = image.channels[c];
+    std::copy_n(values.begin(), std::min<std::size_t>(values.size(), static_cast<std::size_t>(h * w)),
+                plane.mutable_data());
+    release_storage(values);
+    out[py::str(image.channel_names[c])] = plane;
+  }
   return out;
 }
 

@@ -11,6 +11,7 @@
 #include <tuple>
 #include <vector>
 
+#include "core/bake/texel_image.h"
 #include "core/mesh/surface_mesh.h"
 
 namespace corrode::python {
@@ -28,6 +29,13 @@ using MeshPair = std::tuple<py::array, py::array>;
 std::vector<SurfaceMesh> meshes_from_pairs(const std::vector<MeshPair>& pairs, const std::string& what);
 // 1D float32 array of a copy of values.
 py::array_t<float> to_numpy(std::span<const float> values);
+using FloatArray = py::array_t<float, py::array::c_style | py::array::forcecast>;
+// Any numeric array as C-contiguous float32; anything else is InvalidInput, not a TypeError.
+FloatArray float_array(const py::object& values, const std::string& name);
+
+// Each channel of a texel image as a (height, width) float32 array (row 0 = bottom, Blender's
+// pixel order), by name; each plane is freed once copied.
+py::dict texel_maps_dict(TexelImage& image);
 // 3N interleaved values as an (N, 3) array (colours).
 py::array_t<float> color_array(std::span<const float> values);
 

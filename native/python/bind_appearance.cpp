@@ -12,6 +12,7 @@
 #include "array_input.h"
 #include "bindings.h"
 #include "core/appearance/blender_noise.h"
+#include "core/appearance/front_distance.h"
 #include "core/appearance/look_graph.h"
 #include "core/appearance/look_settings.h"
 #include "core/appearance/rust_look.h"
@@ -22,7 +23,6 @@ namespace corrode::python {
 
 namespace {
 
-using FloatArray = py::array_t<float, py::array::c_style | py::array::forcecast>;
 
 // The node's Fac at each row of points ((N, 3) float32/float64), as float64 (N,).
 py::array_t<double> noise_texture_fac(const py::array& points, double scale, double detail, double roughness,
@@ -130,6 +130,7 @@ py::array_t<float> rust_colors(const FloatArray& shares, const FloatArray& age_y
 }  // namespace
 
 void bind_appearance(py::module_& m) {
+  m.attr("front_distance_cap") = kFrontDistanceCap;
   m.def("noise_texture_fac", &noise_texture_fac, py::arg("points"), py::arg("scale"), py::arg("detail"),
         py::arg("roughness"), py::arg("wrap_coordinates") = true,
         "Fac of Blender's Noise Texture node (3D, fBm, normalized, lacunarity 2, distortion 0) at each of "

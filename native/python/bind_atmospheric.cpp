@@ -26,7 +26,6 @@ namespace corrode::python {
 
 namespace {
 
-using FloatArray = py::array_t<float, py::array::c_style | py::array::forcecast>;
 using PartnerTuple = std::tuple<py::array, py::array, double>;  // vertices, triangles, nobility
 
 // ("named", name) | ("power", k, n) | ("iso9224", first_year_um, b): the three sources of w(t)
@@ -46,13 +45,6 @@ CorrosionLaw law_from_tuple(const py::tuple& law) {
   if (form == "power" && law.size() == 3) return CorrosionLaw::power(real(1), real(2));
   if (form == "iso9224" && law.size() == 3) return CorrosionLaw::iso9224(real(1), real(2));
   throw fail();
-}
-
-// Any numeric array as C-contiguous float32; anything else is InvalidInput, not a TypeError.
-FloatArray float_array(const py::object& values, const std::string& name) {
-  FloatArray array = FloatArray::ensure(values);
-  if (!array) throw InvalidInput(name + " must be an array of numbers");
-  return array;
 }
 
 // A per-vertex mask (k_str or k_gr of seed 001 sect. 3.1); None means "1 everywhere".
@@ -122,22 +114,6 @@ py::dict report_dict(const AtmosphericReport& r) {
   return out;
 }
 
-// Each channel as a (height, width) array, row 0 = bottom (TexelImage, Blender's pixel order).
-// Each plane is freed once copied, so the copies take the planes' place instead of doubling them.
-py::dict maps_dict(TexelImage& image) {
-  py::dict out;
-  const auto h = static_cast<py::ssize_t>(image.height), w = static_cast<py::ssize_t>(image.width);
-  for (std::size_t c = 0; c < image.channel_names.size(); ++c) {
-    py::array_t<float> plane({h, w});
-    std::vector<float>& values = image.channels[c];
-    std::copy_n(values.begin(), std::min<std::size_t>(values.size(), static_cast<std::size_t>(h * w)),
-                plane.mutable_data());
-    release_storage(values);
-    out[py::str(image.channel_names[c])] = plane;
-  }
-  return out;
-}
-
 py::dict simulate(const py::array& vertices, const py::array& triangles, const py::object& uv_values,
                   const py::dict& options, const py::tuple& law, const py::object& scratch,
                   const py::object& grease, const std::vector<PartnerTuple>& partners,
@@ -168,7 +144,7 @@ py::dict simulate(const py::array& vertices, const py::array& triangles, const p
   for (std::size_t i = 0; i < r.vertex_names.size() && i < r.vertex_values.size(); ++i)
     vertex[py::str(r.vertex_names[i])] = to_numpy(r.vertex_values[i]);
   py::dict out;
-  out["maps"] = maps_dict(r.maps);
+  out["maps"] = texel_maps_dict(r.maps);
   out["vertex"] = vertex;
   out["report"] = report_dict(r.report);
   return out;

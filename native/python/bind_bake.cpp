@@ -23,7 +23,6 @@ namespace corrode::python {
 
 namespace {
 
-using FloatArray = py::array_t<float, py::array::c_style | py::array::forcecast>;
 
 py::dict bake_layers_exr(const py::array& vertices, const py::array& triangles, const FloatArray& uvs,
                          const std::vector<std::pair<std::string, FloatArray>>& layers, int width, int height,

@@ -22,7 +22,7 @@ py::dict simulate_seawater(const py::array& vertices, const py::array& triangles
                            const std::vector<CurrentTuple>& currents,
                            const std::vector<MeshPair>& occluders,
                            const std::vector<std::vector<double>>& weights, int threads,
-                           const py::object& progress_callback) {
+                           const py::object& progress_callback, const py::object& uvs) {
   SurfaceMesh mesh = mesh_from_arrays(vertices, triangles, "mesh");
   const std::vector<SurfaceMesh> occluder_meshes = meshes_from_pairs(occluders, "occluder");
   SeawaterSettings s;
@@ -31,6 +31,15 @@ py::dict simulate_seawater(const py::array& vertices, const py::array& triangles
   };
   get("iterations", s.iterations);
   get("years", s.years);
+  get("map_resolution", s.map_resolution);
+  FloatArray uv_values;
+  if (!uvs.is_none()) {
+    uv_values = float_array(uvs, "uvs");
+    if (static_cast<std::size_t>(uv_values.size()) != mesh.triangle_count() * 6)
+      throw InvalidInput("uvs must hold one (u, v) per triangle corner: " + std::to_string(mesh.triangle_count() * 6) +
+                         " floats, got " + std::to_string(uv_values.size()));
+    s.uvs = {uv_values.data(), static_cast<std::size_t>(uv_values.size())};
+  }
   get("seed", s.seed);
   get("steps_per_current", s.steps_per_current);
   get("steady_current", s.steady_current);
@@ -81,6 +90,7 @@ py::dict simulate_seawater(const py::array& vertices, const py::array& triangles
   out["color"] = color_array(r.look.color);
   out["thickness"] = to_numpy(r.look.thickness);
   out["front"] = to_numpy(r.look.front);
+  if (!r.maps.channels.empty()) out["maps"] = texel_maps_dict(r.maps);
   const auto steps = static_cast<py::ssize_t>(r.history.size());
   py::array_t<std::int64_t> living(steps), torpid(steps), buds(steps), current(steps);
   py::array_t<std::int64_t> rusted({steps, static_cast<py::ssize_t>(kRustTypeCount)});
@@ -111,6 +121,7 @@ py::dict simulate_seawater(const py::array& vertices, const py::array& triangles
 void bind_seawater(py::module_& m) {
   m.def("simulate_seawater", &simulate_seawater, py::arg("vertices"), py::arg("triangles"), py::arg("options"),
         py::arg("currents"), py::arg("occluders"), py::arg("weights"), py::arg("threads"), py::arg("progress"),
+        py::arg("uvs") = py::none(),
         "The seawater model of seed 000 (see corrode.sim.simulate_seawater).");
 }
 

@@ -38,9 +38,11 @@ FRONT_DEVIATION = 0.0694  # Detail 5, Roughness 0.6
 FRESH = (0.4246, 0.1400, 0.0312)        # 5YR 5/8: fresh thin rust, ferrihydrite/lepidocrocite
 INNER = (0.040, 0.026, 0.018)           # near 5YR 2/1: the dark, magnetite-rich inner layer and pit bottoms
 HEMATITE_RED = (0.1724, 0.0356, 0.0221)  # 10R 3/6: pit rims
-DEPOSIT = (0.55, 0.55, 0.52)            # calcareous seawater deposit
+DEPOSIT = (0.30, 0.29, 0.26)            # calcareous seawater deposit, greyed by the rust it grows on
 # Weathered steel, the inputs' defaults (the material links the object's own: look_settings.cpp).
 WEATHERED_STEEL, WEATHERED_ROUGHNESS = (0.23, 0.215, 0.20), 0.55
+# Principled specular: porous rust sends most of its specular energy into the diffuse.
+RUST_SPECULAR, STEEL_SPECULAR = 0.15, 0.5
 
 
 def build():
@@ -113,21 +115,21 @@ def build():
 
     # --- the layer: thickness varies in blotches and gradients, thinner at the front ---
     variation = maximum(1.0 + blotch_z * 0.28, 0.2) * maximum(1.0 + gradient_z * 0.15, 0.3)
-    edge_taper = ramp(0.0, 0.008, front / length_scale) * 0.85 + 0.15
+    edge_taper = ramp(0.0, 0.010, front / length_scale)
     young = maximum(thickness_in, 2.0e-5) * growth * 0.4
     plain = mix(young, thickness_in * growth * edge_taper, core)   # the layer without its variation
     thickness = mix(young, thickness_in * growth * edge_taper * variation, core)
     # A rust layer hides the metal below it by its thickness: 8 um hides about 63 %.
     cover = (1.0 - g.math("EXPONENT", thickness * (-1.0 / 8.0e-6))) * rust
-    # Ahead of the front the steel is tinted by a film of a few micrometres, fading over 12 mm:
-    # the rust's edge is a gradient, not the edge of a coat of paint.
-    halo = ramp(-0.012, 0.0, front / length_scale)
-    film = halo * halo * maximum(0.5 + blotch_z * 0.35, 0.0) * (1.0 - core) * visible
-    cover = maximum(cover, film * 0.35)
+    # Ahead of the front the steel is stained by a thin film, fading over 20 mm: the rust's edge
+    # is a gradient, not the edge of a coat of paint.
+    halo = ramp(-0.020, 0.0, front / length_scale)
+    film = halo * halo * maximum(0.55 + blotch_z * 0.3 + speck_z * 0.1, 0.0) * (1.0 - core) * visible
+    cover = maximum(cover, film * 0.6)
 
     # --- colour ---
     color = mix(FRESH, rust_color, g.math("SQRT", age_share))          # young rust is fresh orange
-    color = mix(color, FRESH, (1.0 - core) * 0.6)                      # satellites are young rust
+    color = mix(color, FRESH, (1.0 - core) * 0.25)                     # satellites are younger rust
     color = mix(color, FRESH, maximum(tone * -1.0, 0.0))
     color = color * (1.0 - maximum(tone, 0.0) * 0.45)
     # Hue: orange and darker brown patches, the mixture of phases varying over millimetres.
@@ -184,7 +186,7 @@ def build():
     metallic = steel_metallic * (1.0 - cover)
     # Porous rust sends most of its specular energy into the diffuse (seed 001 sect. 3.2): its
     # dielectric specular is well under a smooth surface's, and dry rust shows no sheen.
-    specular = mix(0.5, 0.15 - clamp01(spall + crater) * 0.07, cover)
+    specular = mix(STEEL_SPECULAR, RUST_SPECULAR - clamp01(spall + crater) * 0.07, cover)
 
     # The rust's top over the original surface; Relief scales all but its mean.
     top = plain - loss_in * growth + (thickness - plain) * relief
@@ -194,7 +196,7 @@ def build():
     pits = crater * pit_depth * -1.0 + pit_rim * pit_depth * 0.15
     cracks = crack_line * (thickness * 0.5 + 3.0e-4 * relief) * -1.0 + crack_rim * 1.0e-4 * relief
     # Bare steel is not smooth either: micrometres of pitting and grain.
-    steel_relief = (grain_z * 0.5 + speck_z * 0.5) * 4.0e-6 * relief
+    steel_relief = (nodule_z * 0.6 + speck_z * 0.4) * 6.0e-6 * relief
     height = (top + plates + grain + pits + cracks + blister_in) * rust + steel_relief * (1.0 - rust)
 
     g.output("Base Color", COLOR, base_color)

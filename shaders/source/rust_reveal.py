@@ -11,7 +11,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from node_graph import COLOR, FLOAT, Graph, mix  # noqa: E402
-from rust_look import WEATHERED_ROUGHNESS, WEATHERED_STEEL  # noqa: E402
+from rust_look import RUST_SPECULAR, STEEL_SPECULAR, WEATHERED_ROUGHNESS, WEATHERED_STEEL  # noqa: E402
 
 
 def build():
@@ -35,8 +35,8 @@ def build():
     g.output("Base Color", COLOR, mix(color, steel_color, hidden))
     g.output("Roughness", FLOAT, mix(roughness, steel_roughness, hidden))
     g.output("Metallic", FLOAT, shown_metallic)
-    # Porous rust's specular is about 0.22 (rust_look.json); the maps' metallic tells rust from steel.
-    g.output("Specular", FLOAT, g.math("MULTIPLY_ADD", shown_metallic, 0.28, 0.22))
+    # The look's specular of rust and of steel (rust_look.py); the maps' metallic tells them apart.
+    g.output("Specular", FLOAT, g.math("MULTIPLY_ADD", shown_metallic, STEEL_SPECULAR - RUST_SPECULAR, RUST_SPECULAR))
     g.output("Height", FLOAT, height * (1.0 - hidden))
     g.output("Alpha", FLOAT, mix(opacity, 1.0, hidden))
     g.output("Shown", FLOAT, 1.0 - hidden, description="0 where the rust is hidden (flattens the normal map)")

@@ -1,7 +1,7 @@
 // corrode_bench_bake: the whole bake (docs/baking.md) at 1024^2, 2048^2 and 4096^2 texels on a
 // UV-mapped plane of ~130k triangles cut into two islands, half rusted with noisy boundaries,
 // pits and blisters: layers EXR, PBR set as EXR and PNG, the glTF preset, split by stage
-// (rasterize, layers EXR, detail + BRDF, normal, padding, write EXR, write PNG).
+// (rasterize, layers EXR, look, normal, padding, write EXR, write PNG).
 //
 //   corrode_bench_bake [--json build/bench_bake.json] [--threads N] [--out DIR] [--min RES] [--max RES]
 //                      [--exr-level 1-9] [--png-level 0-9]   (zlib levels, to weigh speed against size)
@@ -86,7 +86,7 @@ int run(int argc, char** argv) {
     std::size_t rust_texels, covered_texels;
   };
   std::vector<Row> rows;
-  std::printf("%6s %10s %10s %10s %10s %10s %10s %10s %10s\n", "res", "rasterize", "layers", "detail+brdf",
+  std::printf("%6s %10s %10s %10s %10s %10s %10s %10s %10s\n", "res", "rasterize", "layers", "look",
               "normal", "padding", "write exr", "write png", "total");
   for (int resolution : {1024, 2048, 4096}) {
     if (resolution > max_resolution || resolution < min_resolution) continue;
@@ -108,7 +108,7 @@ int run(int argc, char** argv) {
     Row row{resolution, result.stages, s.wall, s.cpu, result.rust_texels, result.covered_texels};
     for (bool cpu : {false, true}) {
       std::printf("%6d", resolution);
-      for (const char* stage : {"rasterize", "layers", "detail+brdf", "normal", "padding", "write exr", "write png"}) {
+      for (const char* stage : {"rasterize", "layers", "look", "normal", "padding", "write exr", "write png"}) {
         double seconds = 0;
         for (const BakeStage& b : result.stages)
           if (b.name == stage) seconds = cpu ? b.cpu_seconds : b.seconds;

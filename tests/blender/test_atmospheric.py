@@ -326,8 +326,10 @@ def test_seawater_run_replaces_an_atmospheric_one():
     names = _rust_names(obj.data)
     for stale in ("rust_hole", "rust_goethite", "rust_lepidocrocite", "rust_maghemite"):
         assert stale not in names, names
-    assert "rust_pit" in names and _map_images() == [] and _report(obj) is None
-    assert obj.corrode.maps_loss is None
+    assert "rust_pit" in names and _report(obj) is None
+    # The seawater run's own maps (the grid has UVs) in the images the atmospheric run held.
+    assert _map_images() == [f"Corrode Maps {obj.name} {kind}" for kind in ("color", "loss", "oxides", "surface")]
+    assert obj.corrode.maps_loss.name == f"Corrode Maps {obj.name} loss" and obj.corrode.maps_color is not None
 
 
 def test_pitting_digs_deeper():

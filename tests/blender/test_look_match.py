@@ -64,6 +64,7 @@ def _emit(material, target, socket, name):
     emission.name = "Probe Emission"
     output = tree.nodes.get("Probe Output") or tree.nodes.new("ShaderNodeOutputMaterial")
     output.name = "Probe Output"
+    output.target = 'CYCLES'  # before the material's own Cycles output
     output.is_active_output = True
     tree.links.new(emission.outputs[0], output.inputs["Surface"])
     tree.links.new(socket, emission.inputs["Color"])

@@ -120,9 +120,11 @@ def _diff(a, b):
 
 # --- hand-made rust ---------------------------------------------------------------------------
 
-def _front(xyz, rusted, cap=0.02):
+def _front(xyz, rusted, cap=None):
     """Signed distance (m) to the boundary between rusted and clean vertices, > 0 on rust, as a
-    run gives rust_front (here: to the nearest vertex of the other kind, less half a grid step)."""
+    run gives rust_front (here: to the nearest vertex of the other kind, less half a grid step),
+    capped as a run's (sim.look.FRONT_CAP)."""
+    cap = ct.submodule("sim.look").FRONT_CAP if cap is None else cap
     rusted = np.asarray(rusted, dtype=bool)
     if rusted.all() or not rusted.any():
         return np.where(rusted, cap, -cap).astype(np.float32)
@@ -384,7 +386,7 @@ def test_seawater_run_renders_rust_only_where_rusted():
     mesh_io = ct.submodule("blender.mesh_io")
     n = len(obj.data.vertices)
     mesh_io.write_point_attributes(obj.data, {
-        "rust_age": np.full(n, -1.0, np.float32), "rust_front": np.full(n, -0.02, np.float32),
+        "rust_age": np.full(n, -1.0, np.float32), "rust_front": np.full(n, -ct.submodule("sim.look").FRONT_CAP, np.float32),
         "rust_thickness": np.zeros(n, np.float32), "rust_loss": np.zeros(n, np.float32),
         "rust_blister": np.zeros(n, np.float32), "rust_pit": np.zeros(n, np.float32),
         "rust_crack": np.zeros(n, np.float32), "rust_deposit": np.zeros(n, np.float32)})
@@ -508,7 +510,10 @@ def test_baked_variant_loads_upright_and_matches_the_attributes():
     # Upright: the rust region's bottom edge is at y = -0.51 (a flipped map would put it at +0.51).
     band = (x < -0.3) & (y > -0.45) & (y < 0.4)
     assert (baked_final[band, 0] - baked_final[band, 2]).mean() > 0.02
-    assert (np.abs(baked_final[outside, 0] - baked_final[outside, 2]) < 0.03).mean() > 0.95
+    # ... and the steel outside it is the steel the attributes draw there (no rust moved onto it).
+    warmth = lambda image: image[outside, 0] - image[outside, 2]  # noqa: E731
+    assert abs(warmth(baked_final).mean() - warmth(attribute_final).mean()) < 0.005, \
+        (warmth(baked_final).mean(), warmth(attribute_final).mean())
     # Time on the baked maps: the rust that formed at 8 (y < 0) is not there at 5; the steel shows
     # (plain steel of the object's condition, without the grain the look draws on it).
     rust.time_socket(baked).default_value = 5.0

@@ -121,7 +121,12 @@ def break_settings(obj, op):
     elif op == "atmospheric":
         s.corrosivity = 'CUSTOM'
         s.custom_k = 0.0
-    else:  # a layer the baker refuses: non-finite values
+    elif s.maps_oxides is not None:  # a layer the baker refuses: non-finite texels in the run's maps
+        pixels = np.empty(len(s.maps_oxides.pixels), dtype=np.float32)
+        s.maps_oxides.pixels.foreach_get(pixels)
+        pixels[::7] = np.nan
+        s.maps_oxides.pixels.foreach_set(pixels)
+    else:  # ... or non-finite values in an attribute
         values = ct.values(obj.data, "rust_hematite").copy()
         values[::7] = np.nan
         obj.data.attributes["rust_hematite"].data.foreach_set("value", values)

@@ -400,8 +400,9 @@ def test_rust_material_builds():
     group = bpy.data.node_groups["Corrode Rust Surface"]
     linked = {l.to_socket.name for l in group.links if l.to_node.bl_idname == "ShaderNodeBsdfPrincipled"}
     assert {"Base Color", "Roughness", "Metallic", "Normal", "Alpha"} <= linked, linked
-    out = [l for l in material.node_tree.links if l.to_node.bl_idname == "ShaderNodeOutputMaterial"]
-    assert sorted(l.to_socket.name for l in out) == ["Displacement", "Surface"]
+    out = [(l.to_node.target, l.to_socket.name) for l in material.node_tree.links
+           if l.to_node.bl_idname == "ShaderNodeOutputMaterial"]
+    assert sorted(out) == [("CYCLES", "Displacement"), ("CYCLES", "Surface"), ("EEVEE", "Surface")], out
     assert bpy.ops.corrode.rust_material(action='SHOW') == {'FINISHED'}
     assert [m.name for m in bpy.data.materials] == ["Corrode Rust"]
     assert bpy.ops.corrode.rust_material(action='HIDE') == {'FINISHED'}

@@ -97,7 +97,7 @@ def test_a_thin_young_layer_is_a_tint_that_lets_the_steel_show():
 
 
 def test_clean_steel_is_weathered_steel_and_varies_a_little():
-    out = sim.evaluate_look(plate(), {"front": np.full(N, -0.02)})
+    out = sim.evaluate_look(plate(), {"front": np.full(N, -sim.look.FRONT_CAP)})  # as far as a run tells
     assert (out["rust"] == 0).all() and np.abs(out["height"]).max() < 2e-5  # micrometres of grain
     assert (out["metallic"] == 1).all()
     assert 0.4 <= out["roughness"].mean() <= 0.6 and 0.005 < out["roughness"].std() < 0.08

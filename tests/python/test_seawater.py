@@ -232,3 +232,31 @@ def test_the_papers_one_deviation_trigger_breeds_far_more_pits(torus):
                                   pit_trigger_deviations=1, crack_trigger_deviations=1, **FAST)
     default = sim.simulate_seawater(*torus, currents=CURRENTS, seed=1, iterations=40, **FAST)
     assert paper["history"]["rusted_nodes"][-1][4] > 3 * max(1, default["history"]["rusted_nodes"][-1][4])
+
+
+def torus_corner_uvs(major, minor):
+    """(u, v) per triangle corner of shapes.torus's grid: i / major, j / minor, the seam's
+    corners at 1 rather than 0 so no triangle spans the layout."""
+    _, triangles, _ = shapes.torus(R=1.0, r=0.3, major=major, minor=minor)
+    i, j = triangles // minor, triangles % minor
+    i = np.where((i == 0) & (i.max(axis=1, keepdims=True) == major - 1), major, i)
+    j = np.where((j == 0) & (j.max(axis=1, keepdims=True) == minor - 1), minor, j)
+    return np.stack([i / major, j / minor], axis=-1).astype(np.float32)
+
+
+def test_the_maps_show_a_pit_node_at_its_full_density():
+    """On a mesh coarser than the graph, a one-node pit carried to the vertices is averaged over
+    its neighbours; the maps read the graph's own nodes, so a pit stands at full strength there."""
+    mesh = shapes.torus(R=1.0, r=0.3, major=48, minor=16)[:2]
+    vertex_run = sim.simulate_seawater(*mesh, currents=CURRENTS, seed=1, **FAST)
+    run = sim.simulate_seawater(*mesh, currents=CURRENTS, seed=1, uvs=torus_corner_uvs(48, 16), map_resolution=512,
+                                **FAST)
+    maps = run["maps"]
+    assert maps["pit"].shape == (512, 512) and maps["pit"].dtype == np.float32
+    np.testing.assert_array_equal(run["pit"], vertex_run["pit"])  # the maps change nothing else
+    assert maps["pit"].max() > 0.9 and vertex_run["pit"].max() < maps["pit"].max() - 0.15, \
+        (maps["pit"].max(), vertex_run["pit"].max())
+    # The rust in the maps is the rust on the vertices: the same share of the surface, near enough.
+    covered, rusted = maps["age"] >= 0, vertex_run["age"] >= 0
+    assert abs(covered.mean() - rusted.mean()) < 0.1, (covered.mean(), rusted.mean())
+    assert 0 < (maps["pit"] > 0.5).mean() < 0.05

@@ -23,7 +23,7 @@ object is always one run's.
 
 import numpy as np
 
-from . import mesh_io, naming
+from . import map_images, mesh_io, naming
 from .fields_run import SimulationRun
 
 OXIDES = ("magnetite", "hematite", "goethite", "lepidocrocite", "maghemite")
@@ -46,11 +46,7 @@ map_image_name = naming.map_image_name
 
 def forget_atmospheric_run(bpy, obj):
     """Remove the maps and the report of an earlier atmospheric run (a seawater run replaces it)."""
-    for kind, _ in MAP_IMAGES:
-        image = getattr(obj.corrode, "maps_" + kind)
-        setattr(obj.corrode, "maps_" + kind, None)
-        if image is not None and image.users == 0:
-            bpy.data.images.remove(image)
+    map_images.forget(bpy, obj)
     if REPORT_KEY in obj.corrode:
         del obj.corrode[REPORT_KEY]
 
@@ -135,7 +131,7 @@ class AtmosphericRun(SimulationRun):
         for name, array in values.items():  # check everything before the first write
             if np.shape(array) != (count,):
                 raise mesh_io.MeshError(f"'{name}' has shape {np.shape(array)}, expected ({count},)")
-        images = self._write_maps(bpy, obj)
+        images = map_images.write(bpy, obj, self.result["maps"], MAP_IMAGES)
         mesh_io.write_point_attributes(obj.data, values, remove=SEAWATER_ONLY)
         rust.write_color(obj.data, self.result["color"], self.result["age"])  # alpha: coverage
         # Age: years since it corroded; the layer grows as the laws do, about as the square root.
@@ -163,38 +159,6 @@ class AtmosphericRun(SimulationRun):
                 out[key] = value
         return out
 
-    def _write_maps(self, bpy, obj):
-        """The texel maps as packed float images, replacing those of an earlier run."""
-        maps = self.result["maps"]
-        images = []
-        for kind, channels in MAP_IMAGES:
-            name = map_image_name(obj.name, kind)
-            # The earlier run's image by the object's pointer: a long object name makes a name
-            # Blender cuts to 63 bytes, which the lookup by name below would not find.
-            previous = getattr(obj.corrode, "maps_" + kind)
-            setattr(obj.corrode, "maps_" + kind, None)
-            if previous is not None and previous.users == 0:
-                bpy.data.images.remove(previous)
-            old = bpy.data.images.get(name)
-            if old is not None:
-                bpy.data.images.remove(old)
-            height, width = np.shape(maps[channels[0]])
-            rgba = np.zeros((height, width, 4), dtype=np.float32)
-            for i, channel in enumerate(channels):
-                if channel is not None and channel in maps:
-                    rgba[..., i] = maps[channel]
-            image = bpy.data.images.new(name, width, height, alpha=True, float_buffer=True)
-            # Colour space and alpha mode first: changing them later discards the pixels.
-            image.colorspace_settings.name = 'Non-Color'
-            image.alpha_mode = 'CHANNEL_PACKED'
-            image.pixels.foreach_set(rgba.reshape(-1))  # row 0 is the bottom, as in the maps
-            image.file_format = 'OPEN_EXR'  # packed as float EXR, so no value is rounded
-            image.pack()
-            image["corrode_channels"] = ",".join(c or "" for c in channels)
-            setattr(obj.corrode, "maps_" + kind, image)
-            images.append(image)
-        return images
-
     # --- any thread ------------------------------------------------------------------------
 
     def _simulate(self, sim):
@@ -210,10 +174,7 @@ class AtmosphericRun(SimulationRun):
             array = np.asarray(result[key])
             if array.shape != (n,) or not np.isfinite(array).all():
                 raise ValueError(f"layer {key} has shape {array.shape} or non-finite values")
-        maps = result.get("maps", {})
-        shapes = {np.shape(maps[c]) for _, channels in MAP_IMAGES for c in channels if c in maps}
-        if MAP_IMAGES[0][1][0] not in maps or len(shapes) != 1 or len(next(iter(shapes))) != 2:
-            raise ValueError(f"the texel maps have shapes {sorted(shapes)}, expected one (H, W)")
+        map_images.check(result.get("maps", {}), MAP_IMAGES)
         if np.shape(result["color"]) != (n, 3):
             raise ValueError(f"colour has shape {np.shape(result['color'])}, expected ({n}, 3)")
         appearance = sim.look.vertex_look(self.vertices, result, look=self.look)

@@ -10,15 +10,16 @@ Mesh.corner_normals (4.1+) or Mesh.calc_normals_split (3.x), chosen by what the 
 
 import numpy as np
 
-from . import mesh_io, naming
+from . import map_images, mesh_io, naming
 
 # Per-vertex rust layers a bake uses (attribute -> the baker's layer name); lengths in metres.
 BAKE_LAYERS = {f"rust_{name}": name for name in (
     "magnetite", "hematite", "goethite", "lepidocrocite", "maghemite",
     "deposit", "pit", "crack", "blister", "loss", "hole", "age", "thickness", "front")}
-# Per-texel channels of an atmospheric run's packed maps the bake uses.
+# Per-texel channels of a run's packed maps the bake uses (map_images.py).
 BAKE_TEXEL_LAYERS = ("loss", "hole", "age", "magnetite", "hematite", "goethite", "lepidocrocite", "maghemite",
-                     "front", "through")
+                     "front", "through", "thickness", "color_r", "color_g", "color_b", "pit", "crack", "blister",
+                     "deposit")
 
 
 def _corner_normals(mesh, loops):
@@ -100,20 +101,6 @@ def read_layers(obj):
 
 
 def read_texel_maps(obj):
-    """{layer: float32 (H, W)} from the packed maps of an atmospheric run (row 0 at the bottom,
-    as the baker takes them); {} when the object has none."""
-    maps = {}
-    for kind, channels in naming.MAP_IMAGES:
-        image = getattr(obj.corrode, "maps_" + kind, None)
-        if image is None:
-            continue
-        width, height = image.size
-        if width == 0 or height == 0:
-            continue
-        pixels = np.empty(width * height * 4, dtype=np.float32)
-        image.pixels.foreach_get(pixels)
-        pixels = pixels.reshape(height, width, 4)
-        for i, channel in enumerate(channels):
-            if channel in BAKE_TEXEL_LAYERS:
-                maps[channel] = np.ascontiguousarray(pixels[..., i])
-    return maps
+    """{layer: float32 (H, W)} from the packed maps of a run (row 0 at the bottom, as the baker
+    takes them); {} when the object has none."""
+    return {name: plane for name, plane in map_images.read(obj).items() if name in BAKE_TEXEL_LAYERS}

@@ -85,9 +85,12 @@ class BakeRun(SimulationRun):
         layers = bake_geometry.read_layers(obj)
         if use_texel_maps:
             texel_maps = bake_geometry.read_texel_maps(obj)
-            if texel_maps:  # the baker derives the colour and the layer texel by texel from these
+            if texel_maps:  # per texel, or derived texel by texel from them: not the vertices'
                 layers.pop("color", None)
                 layers.pop("thickness", None)
+                if "blister" in texel_maps:  # a seawater run's maps hold its layers and state
+                    for name in ("front", "pit", "crack", "deposit", "blister", "loss", "age"):
+                        layers.pop(name, None)
             layers.update(texel_maps)
         if not any(name != "age" for name in layers):
             raise mesh_io.MeshError(f"'{obj.name}' has no rust to bake: run Simulate first")

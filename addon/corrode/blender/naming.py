@@ -152,11 +152,19 @@ SEAWATER_ONLY = tuple(n for n in SEAWATER_ATTRIBUTES if n not in ATMOSPHERIC_ATT
 ATMOSPHERIC_ONLY = tuple(n for n in ATMOSPHERIC_ATTRIBUTES if n not in SEAWATER_ATTRIBUTES)
 
 # The texel maps, four channels to a float RGBA image (None: unused, 0); each image is held by
-# Object.corrode.maps_<kind>.
+# Object.corrode.maps_<kind> (blender/map_images.py).
 MAP_IMAGES = (
     ("loss", ("loss", "hole", "coverage", "age")),
     ("oxides", ("magnetite", "hematite", "goethite", "lepidocrocite")),
     ("surface", ("maghemite", "front", "through", None)),
+)
+# A seawater run's maps (corrode.sim.simulate_seawater with uvs): the layers read from the graph's
+# own nodes, and the look's state.
+SEAWATER_MAP_IMAGES = (
+    ("loss", ("loss", "thickness", "coverage", "age")),
+    ("oxides", ("magnetite", "hematite", "pit", "crack")),
+    ("surface", ("blister", "deposit", "front", None)),
+    ("color", ("color_r", "color_g", "color_b", None)),
 )
 MAP_IMAGE_PREFIX = "Corrode Maps "
 REPORT_KEY = "atmospheric_report"  # ID property on Object.corrode: the last run's report

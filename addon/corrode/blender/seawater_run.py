@@ -11,7 +11,9 @@
                                 rust_crack, rust_age, rust_loss (m), rust_thickness (m), rust_front
                                 (m), rust_color (FLOAT_COLOR, the rust's own colour), rust_roughness,
                                 rust_metallic (the look at the vertex), and on request the shape key
-                                "Corrode Blisters" (vertex + normal * rust_blister).
+                                "Corrode Blisters" (vertex + normal * rust_blister); with a UV map,
+                                the layers per texel as the images "Corrode Maps <object> loss|oxides|
+                                surface|color" (map_images.py, naming.SEAWATER_MAP_IMAGES).
 
 The model's settings (Object.corrode.to_seawater_kwargs: iterations, frequency, weights, the
 trigger thresholds trigger_deviations / pit_trigger_deviations / crack_trigger_deviations,
@@ -26,7 +28,7 @@ import os
 
 import numpy as np
 
-from . import mesh_io, naming
+from . import map_images, mesh_io, naming
 from .fields_run import SimulationRun
 
 class SeawaterRun(SimulationRun):
@@ -56,7 +58,12 @@ class SeawaterRun(SimulationRun):
             context.view_layer.update()
         try:
             depsgraph = context.evaluated_depsgraph_get()
-            vertices, triangles = mesh_io.read_evaluated(obj, depsgraph)
+            uvs = None
+            if mesh_io.uv_map_name(obj.data) is not None:
+                # With a UV map the run gives maps too, at the graph's own resolution (the bake's).
+                vertices, triangles, uvs = mesh_io.read_evaluated_with_uvs(obj, depsgraph)
+            else:
+                vertices, triangles = mesh_io.read_evaluated(obj, depsgraph)
             occluders = []
             if use_occluders:
                 occluders = mesh_io.read_occluders(context.view_layer, depsgraph, exclude=(obj,))
@@ -64,6 +71,8 @@ class SeawaterRun(SimulationRun):
             if muted:
                 key.mute = False
                 context.view_layer.update()
+        if uvs is not None:
+            sim_kwargs = dict(sim_kwargs, uvs=uvs, map_resolution=int(obj.corrode.resolution))
         run = cls(obj.name, vertices, triangles, sim_kwargs, occluders,
                   blister_displacement=blister_displacement, plot_path=plot_path)
         run.look = _object_look(obj)
@@ -86,6 +95,8 @@ class SeawaterRun(SimulationRun):
         image = self._write_plot(bpy, obj)
         mesh_io.write_point_attributes(obj.data, values, remove=ATMOSPHERIC_ONLY)
         forget_atmospheric_run(bpy, obj)
+        if "maps" in self.result:
+            map_images.write(bpy, obj, self.result["maps"], naming.SEAWATER_MAP_IMAGES)
         rust.write_color(obj.data, self.result["color"], self.result["age"])  # alpha: coverage
         # Age: the iteration it rusted at; the layer grows about linearly under water (physics.md).
         rust.set_run_properties(obj, end=self.sim_kwargs.get("iterations", self.summary()["iterations"]),
@@ -163,6 +174,8 @@ class SeawaterRun(SimulationRun):
                 raise ValueError(f"layer {layer} has shape {array.shape} or non-finite values")
         if np.shape(result["color"]) != (n, 3):
             raise ValueError(f"colour has shape {np.shape(result['color'])}, expected ({n}, 3)")
+        if "maps" in result:
+            map_images.check(result["maps"], naming.SEAWATER_MAP_IMAGES)
         appearance = sim.look.vertex_look(self.vertices, result, look=self.look)
         self.result, self.appearance = result, appearance
 

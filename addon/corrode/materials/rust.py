@@ -8,6 +8,7 @@ From the attributes: one material, "Corrode Rust", shared by every rusted object
       object's look properties (corrode_look_*, corrode_steel_*)
         -> Corrode Rust Look (shaders/rust_look.json: the look of docs/look.md, with Time)
         -> Corrode Rust Surface (shaders/rust_surface.json) -> Material Output Surface, Displacement
+           (Cycles; EEVEE's own output takes the look without its relief, see _eevee_output)
 
 From baked maps: one material per object, "Corrode Rust <object>" (show_baked): Image Texture
 nodes on the render UV map (base_color, roughness, metallic, normal through a tangent-space Normal
@@ -52,6 +53,9 @@ TIME_NODE = "Corrode Rust Time"
 REVEAL_NODE = "Corrode Rust Reveal"
 GROUP_NODE = "Corrode Rust Surface"
 OUTPUT_NODE = "Corrode Output"
+# The material from attributes gives EEVEE an output of its own, the look without its relief.
+EEVEE_GROUP_NODE = "Corrode Rust Surface EEVEE"
+EEVEE_OUTPUT_NODE = "Corrode Output EEVEE"
 
 TIME_END_PROPERTY = "corrode_time_end"                # iterations (seawater) or years (atmospheric)
 AGE_COUNTS_BACK_PROPERTY = "corrode_age_counts_back"  # 1: rust_age is the time since corrosion
@@ -319,6 +323,23 @@ def _surface_and_output(tree, groups, location_x):
     return surface, output
 
 
+def _eevee_output(tree, groups, look, geometry, output):
+    """EEVEE draws the look without its relief: its Bump node compiles the height's whole graph
+    three times over, and with the look's noise loops that shader takes many minutes to compile on
+    LLVM-based OpenGL (Mesa's llvmpipe); without the height it compiles in seconds. Cycles keeps
+    the output with the relief; the baked maps' normal map gives EEVEE the relief too."""
+    output.target = 'CYCLES'
+    surface = _group_node(tree, EEVEE_GROUP_NODE, groups["rust_surface"], (150, -500))
+    eevee = tree.nodes.new("ShaderNodeOutputMaterial")
+    eevee.name = EEVEE_OUTPUT_NODE
+    eevee.target = 'EEVEE'
+    eevee.location = (450, -500)
+    for name in ("Base Color", "Roughness", "Metallic", "Specular", "Alpha"):
+        _link(tree, look, name, surface, name)
+    _link(tree, geometry, "Normal", surface, "Normal")
+    _link(tree, surface, "Shader", eevee, "Surface")
+
+
 def find_material():
     for material in bpy.data.materials:
         if material.get("corrode_rust"):
@@ -358,6 +379,7 @@ def ensure_material():
     geometry.name = "Corrode Geometry"
     geometry.location = (-50, -450)
     _link(tree, geometry, "Normal", surface, "Normal")
+    _eevee_output(tree, groups, look, geometry, tree.nodes[OUTPUT_NODE])
     # The position in metres: Object coordinates (what the native baker reads too) x the scale.
     coordinates = tree.nodes.new("ShaderNodeTexCoord")
     coordinates.name = "Corrode Coordinates"

@@ -7,7 +7,7 @@ state at physical lengths and gives base colour, roughness, metallic, height and
 Corrode Rust material and the native baker evaluate the same graph.
 
 The settings an artist turns (LOOK_DEFAULTS):
-    steel          bare steel: "weathered" (grey, roughness 0.5), "machined" (bright, 0.3) or
+    steel          bare steel: "weathered" (tarnished grey, roughness 0.55), "machined" (bright, 0.3) or
                    "mill_scale" (hot-rolled blue-black oxide, 0.6)
     relief         scales the rust's relief (0 flat .. 4), 1 as measured
     feature_scale  scales every feature length (specks, blotches, plates, pits), 1 as measured
@@ -20,6 +20,8 @@ import numpy as np
 from .. import _native
 from . import validation as check
 
+# The runs' rust_front stops at +-FRONT_CAP metres: steel that far from rust is plain steel.
+FRONT_CAP = float(_native.front_distance_cap)
 STEEL_CONDITIONS = ("weathered", "machined", "mill_scale")
 LOOK_DEFAULTS = {"steel": "weathered", "relief": 1.0, "feature_scale": 1.0, "tone": 0.0}
 _RANGES = {"relief": (0.0, 4.0), "feature_scale": (0.05, 20.0), "tone": (-1.0, 1.0)}

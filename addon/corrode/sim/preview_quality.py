@@ -82,6 +82,8 @@ def preview_settings(model, settings, *, vertices=None):
         if out.get("blister_scale") is None:
             out["blister_scale"] = spacing / 200.0
         out["spacing"] = spacing * PREVIEW_SPACING_FACTOR
+        if "map_resolution" in out:  # a preview's maps as coarse as an atmospheric preview's
+            out["map_resolution"] = min(int(out["map_resolution"]), PREVIEW_RESOLUTION)
     if model == "atmospheric":
         out["resolution"] = min(int(out.get("resolution", 1024)), PREVIEW_RESOLUTION)
         out["aeration_rays"] = min(int(out.get("aeration_rays", 32)), PREVIEW_AERATION_RAYS)

@@ -10,7 +10,7 @@ from . import validation as check
 from .tendencies import RUST_TYPES, weight_table
 
 
-def simulate_seawater(vertices, triangles, *, iterations=69, years=5.0, seed=0, currents=(), frequency=1.0,
+def simulate_seawater(vertices, triangles, *, iterations=69, years=5.0, uvs=None, map_resolution=1024, seed=0, currents=(), frequency=1.0,
                       steady=None, weights=None, seeds=24, seed_quantile=0.5, lifespan=80,
                       spacing=None, feedback=0.003, feedback_radius=None, blister_scale=None,
                       torpid_steps=None, bud_steps=5, blister_lifespan=9, torpid_episodes=2, crack_lifespan=0,
@@ -49,6 +49,12 @@ def simulate_seawater(vertices, triangles, *, iterations=69, years=5.0, seed=0, 
         place in space rather than by node index, so two tessellations start alike.
     years: how many years of immersion the run stands for (seed 000 counts iterations): the
         look's ages, and the steel lost at 0.06 mm a year from when a vertex rusted.
+    uvs: (M, 3, 2) float, one (u, v) per triangle corner, or None. Given, the result also has
+        "maps": the layers and the look's state per texel of that layout at map_resolution
+        texels a side (8..16384), read from the graph's own nodes so a pit node is a pit at its
+        full density ("magnetite", "hematite", "blister", "deposit", "pit", "crack", "age",
+        "loss", "thickness", "color_r", "color_g", "color_b", "front", "coverage"; (H, W)
+        float32, row 0 at v = 0); corrode.sim.bake_maps takes them as per-texel layers.
     Other arguments as for compute_fields. Same seed, same result, on any thread count.
 
     An upper layer is bred at an oxide node when its tendency there stands out by more than 1.5
@@ -68,6 +74,7 @@ def simulate_seawater(vertices, triangles, *, iterations=69, years=5.0, seed=0, 
     options = {
         "iterations": check.integer(iterations, "iterations", low=0, high=100000),
         "years": check.number(years, "years", low=0, low_open=True, high=1000),
+        "map_resolution": check.integer(map_resolution, "map_resolution", low=8, high=16384),
         "seed": check.integer(seed, "seed", low=0, high=2**64 - 1),
         "steps_per_current": steps,
         "steady_current": -1 if steady is None else steady,
@@ -102,8 +109,9 @@ def simulate_seawater(vertices, triangles, *, iterations=69, years=5.0, seed=0, 
     occluder_list = check.occluders(occluders)
     threads = 0 if threads is None else check.integer(threads, "threads", low=1, high=1024)
     check.callback(progress)
+    uv = None if uvs is None else check.uvs(uvs, t.shape[0])
     return _native.simulate_seawater(v, t, options, current_list, occluder_list, weight_table(weights),
-                                     threads, progress)
+                                     threads, progress, uvs=uv)
 
 
 __all__ = ["simulate_seawater", "RUST_TYPES"]

@@ -138,14 +138,18 @@ class AtmosphericSettings:
     grease_factor: FloatProperty(
         name="Grease Factor", default=0.1, min=0.001, max=1.0,
         description="k_gr where the corrode_grease weight is 1 (1 - w (1 - factor))")
-    # The texel maps of the last atmospheric run (blender/naming.py MAP_IMAGES); the pointers are
-    # also the images' users, so they are saved with the file.
+    # The texel maps of the last run (blender/map_images.py: naming.MAP_IMAGES for the atmospheric
+    # model, SEAWATER_MAP_IMAGES for the seawater one); the pointers are also the images' users,
+    # so they are saved with the file.
     maps_loss: PointerProperty(type=bpy.types.Image, name="Loss Map",
-                               description="Texel maps: loss (m), hole, coverage, age (years)")
+                               description="Texel maps: loss (m), hole or thickness, coverage, age")
     maps_oxides: PointerProperty(type=bpy.types.Image, name="Oxide Map",
-                                 description="Texel maps: magnetite, hematite, goethite, lepidocrocite")
+                                 description="Texel maps: magnetite, hematite, goethite or pit, lepidocrocite or crack")
     maps_surface: PointerProperty(type=bpy.types.Image, name="Surface Map",
-                                  description="Texel maps: maghemite, porosity, roughness")
+                                  description="Texel maps: maghemite, front, through (atmospheric) or "
+                                              "blister, deposit, front (seawater)")
+    maps_color: PointerProperty(type=bpy.types.Image, name="Colour Map",
+                                description="Texel maps: the rust's own colour (seawater)")
 
     def corrosivity_value(self):
         """The corrosivity argument of simulate_atmospheric for these settings."""

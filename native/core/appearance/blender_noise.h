@@ -1,7 +1,7 @@
 // Blender's Noise Texture node (3D, distortion 0, lacunarity 2, normalized fBm), reproduced so
-// that the native baker draws the same noisy rust boundaries as the Corrode Rust material, which
-// uses that node (seed 000 sect. 6: "Perlin's noise function and fractal subdivisions with
-// different thresholds ... the rust boundary appears to be irregular").
+// that the look graph's interpreter (look_graph.h) draws the same detail as the Corrode Rust
+// material, which uses that node (seed 000 sect. 6: "Perlin's noise function and fractal
+// subdivisions with different thresholds ... the rust boundary appears to be irregular").
 //
 // Follows Blender Cycles kernel/svm/noise.h, fractal_noise.h and noise_texture.h (Apache-2.0);
 // the float arithmetic that decides the lattice cell is reproduced exactly, so the value matches

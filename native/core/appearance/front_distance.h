@@ -22,14 +22,17 @@ namespace corrode {
 template <class ForEachNeighbour>
 std::vector<float> signed_front_distance(std::size_t count, std::span<const std::uint8_t> rusted, double cap,
                                          ForEachNeighbour&& for_each_neighbour) {
-  constexpr double kUnreached = std::numeric_limits<double>::infinity();
-  std::vector<double> distance(count, kUnreached);
-  using Entry = std::pair<double, std::uint32_t>;
+  // In float, and turned into the result in place: a map's every texel is a point here, and the
+  // run's other per-texel storage is still alive while this runs.
+  constexpr float kUnreached = std::numeric_limits<float>::infinity();
+  const float limit = static_cast<float>(cap);
+  std::vector<float> distance(count, kUnreached);
+  using Entry = std::pair<float, std::uint32_t>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
   for (std::size_t i = 0; i < count; ++i) {
     for_each_neighbour(i, [&](std::uint32_t j, double length) {
       if (rusted[i] == rusted[j]) return;
-      const double half = 0.5 * length;
+      const float half = static_cast<float>(0.5 * length);
       if (half < distance[i]) {
         distance[i] = half;
         queue.push({half, static_cast<std::uint32_t>(i)});
@@ -39,24 +42,23 @@ std::vector<float> signed_front_distance(std::size_t count, std::span<const std:
   while (!queue.empty()) {
     const auto [d, i] = queue.top();
     queue.pop();
-    if (d > distance[i] || d >= cap) continue;
+    if (d > distance[i] || d >= limit) continue;
     for_each_neighbour(i, [&](std::uint32_t j, double length) {
       if (rusted[j] != rusted[i]) return;  // each side measures within itself
-      const double next = d + length;
+      const float next = d + static_cast<float>(length);
       if (next < distance[j]) {
         distance[j] = next;
         queue.push({next, j});
       }
     });
   }
-  std::vector<float> out(count);
   for (std::size_t i = 0; i < count; ++i) {
-    const double d = std::min(distance[i], cap);
-    out[i] = static_cast<float>(rusted[i] ? d : -d);
+    const float d = std::min(distance[i], limit);
+    distance[i] = rusted[i] ? d : -d;
   }
-  return out;
+  return distance;
 }
 
-inline constexpr double kFrontDistanceCap = 0.02;  // metres: the look reads the front within 8 mm
+inline constexpr double kFrontDistanceCap = 0.05;  // metres: past its 20 mm film and noise, at feature scale 2
 
 }  // namespace corrode

@@ -391,6 +391,31 @@ constexpr std::size_t kChunk = 256;  // points per pass over the program: every 
 
 // Cycles' kernel/svm/math_util.h, in float.
 inline float safe_divide(float a, float b) { return b != 0.0f ? a / b : 0.0f; }
+// fminf / fmaxf (a NaN operand gives the other one), written out so that the loops vectorize.
+inline float min_of(float a, float b) { return (a <= b || b != b) ? a : b; }
+inline float max_of(float a, float b) { return (a >= b || b != b) ? a : b; }
+
+// out[i] = f(a, b, c) over a chunk, each operand one value for all points (uniform) or one per
+// point: the operation and the operands' kinds are chosen once per pass, so the loop vectorizes.
+template <bool UA, bool UB, bool UC, class F>
+inline void points_loop(float* __restrict out, std::size_t n, const float* a, const float* b, const float* c, F f) {
+  for (std::size_t i = 0; i < n; ++i) out[i] = f(a[UA ? 0 : i], b[UB ? 0 : i], c[UC ? 0 : i]);
+}
+
+template <class F>
+void for_points(float* out, std::size_t n, const float* a, bool ua, const float* b, bool ub, const float* c, bool uc,
+                F f) {
+  switch ((ua ? 1 : 0) | (ub ? 2 : 0) | (uc ? 4 : 0)) {
+    case 0: points_loop<false, false, false>(out, n, a, b, c, f); break;
+    case 1: points_loop<true, false, false>(out, n, a, b, c, f); break;
+    case 2: points_loop<false, true, false>(out, n, a, b, c, f); break;
+    case 3: points_loop<true, true, false>(out, n, a, b, c, f); break;
+    case 4: points_loop<false, false, true>(out, n, a, b, c, f); break;
+    case 5: points_loop<true, false, true>(out, n, a, b, c, f); break;
+    case 6: points_loop<false, true, true>(out, n, a, b, c, f); break;
+    default: points_loop<true, true, true>(out, n, a, b, c, f); break;
+  }
+}
 
 inline float math(int op, float a, float b, float c) {
   switch (op) {
@@ -403,8 +428,8 @@ inline float math(int op, float a, float b, float c) {
     case kSqrt: return a > 0.0f ? std::sqrt(a) : 0.0f;
     case kAbsolute: return std::fabs(a);
     case kExponent: return std::exp(a);
-    case kMinimum: return std::fmin(a, b);
-    case kMaximum: return std::fmax(a, b);
+    case kMinimum: return min_of(a, b);
+    case kMaximum: return max_of(a, b);
     case kLessThan: return a < b ? 1.0f : 0.0f;
     case kGreaterThan: return a > b ? 1.0f : 0.0f;
     case kSign: return a == 0.0f ? 0.0f : (a < 0.0f ? -1.0f : 1.0f);
@@ -519,6 +544,27 @@ struct LookEvaluator::State {
     }
   }
 
+  // The vector operations that work component by component, as three point loops; false for
+  // the others.
+  bool vector_componentwise(const LookGraph::Operation& op, std::uint32_t a, std::uint32_t b, std::uint32_t c,
+                            std::uint32_t scale, std::size_t count) {
+    const auto run = [&](auto f, std::uint32_t third) {
+      for (int k = 0; k < 3; ++k)
+        for_points(own[op.out[0]][k], count, read[a][k], uniform[a], read[b][k], uniform[b], read[third][third == scale ? 0 : k],
+                   uniform[third], f);
+    };
+    switch (op.operation) {
+      case vAdd: run([](float x, float y, float) { return x + y; }, a); return true;
+      case vSubtract: run([](float x, float y, float) { return x - y; }, a); return true;
+      case vMultiply: run([](float x, float y, float) { return x * y; }, a); return true;
+      case vScale: run([](float x, float, float s) { return x * s; }, scale); return true;
+      case vMultiplyAdd: run([](float x, float y, float z) { return x * y + z; }, c); return true;
+      case vMinimum: run([](float x, float y, float) { return min_of(x, y); }, a); return true;
+      case vMaximum: run([](float x, float y, float) { return max_of(x, y); }, a); return true;
+      default: return false;
+    }
+  }
+
   void execute(std::size_t index, const LookGraph::Operation& op, std::size_t n) {
     bool all_uniform = true;
     for (std::uint8_t k = 0; k < op.in_count; ++k) all_uniform = all_uniform && uniform[op.in[k]];
@@ -534,7 +580,25 @@ struct LookEvaluator::State {
       case Code::Math: {
         float* out = own[op.out[0]][0];
         const std::uint32_t a = op.in[0], b = op.in_count > 1 ? op.in[1] : a, c = op.in_count > 2 ? op.in[2] : a;
-        for (std::size_t i = 0; i < count; ++i) out[i] = math(op.operation, at(a, 0, i), at(b, 0, i), at(c, 0, i));
+        const auto run = [&](auto f) {
+          for_points(out, count, read[a][0], uniform[a], read[b][0], uniform[b], read[c][0], uniform[c], f);
+        };
+        switch (op.operation) {
+          case kAdd: run([](float x, float y, float) { return x + y; }); break;
+          case kSubtract: run([](float x, float y, float) { return x - y; }); break;
+          case kMultiply: run([](float x, float y, float) { return x * y; }); break;
+          case kDivide: run([](float x, float y, float) { return safe_divide(x, y); }); break;
+          case kMultiplyAdd: run([](float x, float y, float z) { return x * y + z; }); break;
+          case kAbsolute: run([](float x, float, float) { return std::fabs(x); }); break;
+          case kMinimum: run([](float x, float y, float) { return min_of(x, y); }); break;
+          case kMaximum: run([](float x, float y, float) { return max_of(x, y); }); break;
+          case kLessThan: run([](float x, float y, float) { return x < y ? 1.0f : 0.0f; }); break;
+          case kGreaterThan: run([](float x, float y, float) { return x > y ? 1.0f : 0.0f; }); break;
+          default: {
+            const int operation = op.operation;
+            run([operation](float x, float y, float z) { return math(operation, x, y, z); });
+          }
+        }
         if (op.clamp)
           for (std::size_t i = 0; i < count; ++i) out[i] = std::clamp(out[i], 0.0f, 1.0f);
         break;
@@ -542,6 +606,10 @@ struct LookEvaluator::State {
       case Code::VectorMath: {
         const std::uint32_t a = op.in[0], b = op.in[1], c = op.in[2], scale = op.in[3];
         float *ox = own[op.out[0]][0], *oy = own[op.out[0]][1], *oz = own[op.out[0]][2], *value = own[op.out[1]][0];
+        if (vector_componentwise(op, a, b, c, scale, count)) {
+          std::fill(value, value + count, 0.0f);
+          break;
+        }
         for (std::size_t i = 0; i < count; ++i) {
           const float ax = at(a, 0, i), ay = at(a, 1, i), az = at(a, 2, i);
           const float bx = at(b, 0, i), by = at(b, 1, i), bz = at(b, 2, i);
@@ -559,8 +627,8 @@ struct LookEvaluator::State {
             case vMultiplyAdd: x = ax * bx + at(c, 0, i), y = ay * by + at(c, 1, i), z = az * bz + at(c, 2, i); break;
             case vDot: v = ax * bx + ay * by + az * bz; break;
             case vLength: v = std::sqrt(ax * ax + ay * ay + az * az); break;
-            case vMinimum: x = std::fmin(ax, bx), y = std::fmin(ay, by), z = std::fmin(az, bz); break;
-            case vMaximum: x = std::fmax(ax, bx), y = std::fmax(ay, by), z = std::fmax(az, bz); break;
+            case vMinimum: x = min_of(ax, bx), y = min_of(ay, by), z = min_of(az, bz); break;
+            case vMaximum: x = max_of(ax, bx), y = max_of(ay, by), z = max_of(az, bz); break;
             case vAbsolute: x = std::fabs(ax), y = std::fabs(ay), z = std::fabs(az); break;
           }
           ox[i] = x, oy[i] = y, oz[i] = z, value[i] = v;
@@ -569,6 +637,19 @@ struct LookEvaluator::State {
       }
       case Code::MapRange: {
         float* out = own[op.out[0]][0];
+        if (uniform[op.in[1]] && uniform[op.in[2]] && uniform[op.in[3]] && uniform[op.in[4]]) {
+          // The usual case: one range for the chunk, the value per point.
+          const float from_min = read[op.in[1]][0][0], from_max = read[op.in[2]][0][0], to_min = read[op.in[3]][0][0],
+                      to_max = read[op.in[4]][0][0];
+          const int interpolation = op.operation;
+          const bool clamped = op.clamp;
+          const float* bound = read[op.in[1]][0];  // unread: the bounds are captured
+          for_points(out, count, read[op.in[0]][0], uniform[op.in[0]], bound, true, bound, true,
+                     [=](float value, float, float) {
+                       return map_range(interpolation, clamped, value, from_min, from_max, to_min, to_max);
+                     });
+          break;
+        }
         for (std::size_t i = 0; i < count; ++i)
           out[i] = map_range(op.operation, op.clamp, at(op.in[0], 0, i), at(op.in[1], 0, i), at(op.in[2], 0, i),
                              at(op.in[3], 0, i), at(op.in[4], 0, i));

@@ -20,6 +20,6 @@ LinearRgb constituent_color(Constituent c) {
 
 LinearRgb ferrihydrite_color() { return {0.4246, 0.1400, 0.0312}; }
 LinearRgb akaganeite_color() { return {0.2476, 0.0871, 0.0280}; }
-LinearRgb deposit_color() { return {0.55, 0.55, 0.52}; }
+LinearRgb deposit_color() { return {0.30, 0.29, 0.26}; }
 
 }  // namespace corrode

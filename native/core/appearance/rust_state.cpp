@@ -25,7 +25,7 @@ LinearRgb rust_color(const PhaseShares& shares, const RustCircumstances& c) {
   }
   const double age = std::max(0.0, c.age_years);
   color = mix(color, akaganeite_color(), 0.5 * std::clamp(c.chloride, 0.0, 1.0));
-  color = mix(color, ferrihydrite_color(), 0.7 * std::exp(-age / 0.5));
+  color = mix(color, ferrihydrite_color(), 0.45 * std::exp(-age / 0.5));
   // Cemented, compacted rust: lightness falls to a little over a quarter in a few years (Munsell
   // value about 5 fresh, 3 after a few years, 2 after ten: rust-look.md), its hue turns redder
   // and its chroma drops a little; the fitted constants put the expert readings' middle ranges.

@@ -1,8 +1,9 @@
 // The normal map: the height map's gradient in each texel's tangent frame (seed 000 sect. 6, the
 // bump functions of the boundary detail, blisters, loss and pits seen as a displaced surface).
 //
-// h_u, h_v are central differences of the height (one-sided beside texels off the islands,
-// 0 with neither neighbour), per unit of u and v. The surface gradient is
+// h_u, h_v are central differences of the height (one-sided beside texels off the islands or on
+// another part of the surface, farther in space than 2.5 texel steps; 0 with neither neighbour),
+// per unit of u and v. The surface gradient is
 // g = [dP/du dP/dv] G⁻¹ (h_u, h_v), G the metric of dP/du, dP/dv, so texel steps become metres
 // on the surface whatever the UV stretch; the bumped normal N − g is written in the texel's frame
 // (T, B, N): (−g·T, −g·B, 1) normalized, +Y along the bitangent (OpenGL / Blender / glTF).

@@ -36,6 +36,7 @@ class TexelGeometry {
   // triangle: computing them once per run of texels saves six divisions a texel).
   TexelFrame frame(std::int32_t t, const float* w, const SurfaceDerivatives& d) const;
   SurfaceDerivatives derivatives(std::int32_t t) const;
+  const SurfaceMesh& mesh() const { return mesh_; }
 
  private:
   const SurfaceMesh& mesh_;

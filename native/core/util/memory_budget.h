@@ -24,5 +24,7 @@ inline constexpr std::size_t kFieldBytesPerTriangle = 256;  // connectivity and 
 // The atmospheric run at 2048^2 peaks at about 71 B a texel over start-up (59 B once the 1 KB a
 // vertex of its 50k-vertex mesh is set apart): the maps (44 B) and what the walk left for them.
 inline constexpr std::size_t kAtmosphericBytesPerTexel = 80;
+// The seawater maps: 14 channels (56 B), the texel surface (26 B) and the transfer's rows.
+inline constexpr std::size_t kSeawaterMapBytesPerTexel = 120;
 
 }  // namespace corrode

@@ -9,11 +9,11 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
-#include "core/appearance/front_distance.h"
 #include "core/appearance/vertex_state.h"
 #include "core/atmospheric/simulation/rust_constituents.h"
 #include "core/atmospheric/simulation/through_map.h"
 #include "core/atmospheric/starting/start_points.h"
+#include "core/atmospheric/surface/texel_front.h"
 #include "core/atmospheric/surface/texel_surface.h"
 #include "core/atmospheric/walk/corrosion_walk.h"
 #include "core/util/errors.h"
@@ -120,15 +120,7 @@ AtmosphericResult simulate_atmospheric(const SurfaceMesh& mesh, std::span<const 
     Progress::Span front_span = span(progress, 0.93, 0.95, "front");
     std::vector<std::uint8_t> rusted(count);
     for (std::size_t k = 0; k < count; ++k) rusted[k] = w.state[k] != TexelState::Clean;
-    const auto centre = [&](std::size_t k) {
-      const Triangle& tri = mesh.triangle(surface.triangle(k));
-      const float* b = surface.barycentric(k);
-      return mesh.position(tri[0]) * b[0] + mesh.position(tri[1]) * b[1] + mesh.position(tri[2]) * b[2];
-    };
-    texel_front = signed_front_distance(count, rusted, kFrontDistanceCap, [&](std::size_t i, auto&& f) {
-      const Vec3 p = centre(i);
-      surface.for_each_neighbour(i, [&](std::uint32_t j) { f(j, length(centre(j) - p)); });
-    });
+    texel_front = texel_front_distance(mesh, surface, rusted);
     front_span.report(1.0);
   }
   // What only the walk needed goes before the maps come, and the maps come in two rounds, the

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <string>
 
+#include "core/appearance/front_distance.h"
 #include "core/atmospheric/surface/uv_test_meshes.h"
 #include "core/mesh/shape_generators.h"
 #include "core/util/errors.h"
@@ -131,7 +132,7 @@ void expect_sane(const uv_test::UvMesh& m, const AtmosphericSettings& s, const A
         EXPECT_GE(x, 0.f);
         EXPECT_LE(x, s.thickness * (1 + 1e-6));
       } else if (name == "front") {
-        EXPECT_LE(std::fabs(x), 0.02f + 1e-6f);
+        EXPECT_LE(std::fabs(x), static_cast<float>(kFrontDistanceCap) + 1e-6f);
       } else if (name == "thickness") {
         EXPECT_GE(x, 0.f);
         EXPECT_LE(x, 10 * s.thickness);

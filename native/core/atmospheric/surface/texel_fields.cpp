@@ -7,6 +7,7 @@
 #include <tbb/parallel_for.h>
 
 #include "core/appearance/blender_noise.h"
+#include "core/atmospheric/surface/texel_front.h"
 #include "core/util/random.h"
 
 namespace corrode {
@@ -57,9 +58,7 @@ TexelFields::TexelFields(const SurfaceMesh& mesh, const TexelSurface& surface, c
     NoiseTexture patches({1 / s.susceptibility_length, 3, 0.5}), sites({1 / s.pit_length, 1, 0.5}),
         clusters({1 / s.cluster_length, 1, 0.5});
     for (std::size_t k = range.begin(); k != range.end(); ++k) {
-      const Triangle& tri = mesh.triangle(surface.triangle(k));
-      const float* b = surface.barycentric(k);
-      const Vec3 p = mesh.position(tri[0]) * b[0] + mesh.position(tri[1]) * b[1] + mesh.position(tri[2]) * b[2] + shift;
+      const Vec3 p = texel_centre(mesh, surface, k) + shift;
       const double z = (patches.fac(p) - 0.5) / kDeviation[3];
       const int level = static_cast<int>(std::lround(63.5 + 63.5 * std::clamp(z / 2.5, -1.0, 1.0)));
       std::uint8_t cell = static_cast<std::uint8_t>(std::clamp(level, 0, 127));
@@ -70,6 +69,8 @@ TexelFields::TexelFields(const SurfaceMesh& mesh, const TexelSurface& surface, c
       }
       cells_[k] = cell;
       if (!s.wetness.empty()) {
+        const Triangle& tri = mesh.triangle(surface.triangle(k));
+        const float* b = surface.barycentric(k);
         double k_wet = 0;
         for (int c = 0; c < 3; ++c) k_wet += std::max(0.0f, b[c]) * s.wetness[tri[c]];
         wet_[k] = static_cast<std::uint8_t>(std::clamp(std::lround(16 * std::log2(std::max(1.0, k_wet))), 0l, 64l));

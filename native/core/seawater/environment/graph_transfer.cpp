@@ -13,7 +13,13 @@ namespace corrode {
 
 NodeToVertexTransfer::NodeToVertexTransfer(const SurfaceMesh& mesh, const SurfaceGraph& graph,
                                            double radius_factor)
+    : NodeToVertexTransfer(mesh, graph, mesh.positions(), mesh.vertex_normals(), radius_factor) {}
+
+NodeToVertexTransfer::NodeToVertexTransfer(const SurfaceMesh& mesh, const SurfaceGraph& graph,
+                                           std::span<const Vec3> points, std::span<const Vec3> normals,
+                                           double radius_factor)
     : node_count_(graph.node_count()) {
+  if (points.size() != normals.size()) throw InvalidInput("graph transfer: one normal per point");
   if (!(radius_factor >= 0.5 && radius_factor <= 4))
     throw InvalidInput("graph transfer: radius_factor must lie in [0.5, 4]");
   if (graph.node_count() == 0) throw InvalidInput("graph transfer: the graph has no nodes");
@@ -29,14 +35,14 @@ NodeToVertexTransfer::NodeToVertexTransfer(const SurfaceMesh& mesh, const Surfac
     grid.insert(static_cast<std::uint32_t>(i), positions[i]);
   const double far = 2 * mesh.bounding_diagonal() + 4 * radius;
 
-  const std::size_t nv = mesh.vertex_count();
+  const std::size_t nv = points.size();
   nearest_.assign(nv, 0);
   // Each vertex's smooth row is found twice, once to count it and once to fill it in place, so
   // the rows are never held apart from the compressed arrays.
   const auto for_each_vertex = [&](auto&& visit) {
     tbb::parallel_for(std::size_t{0}, nv, [&](std::size_t v) {
-      const Vec3& p = mesh.position(v);
-      const Vec3& n = mesh.vertex_normal(v);
+      const Vec3& p = points[v];
+      const Vec3& n = normals[v];
       const bool has_normal = length_squared(n) > 0;
       const auto same_side = [&](std::uint32_t i) { return !has_normal || dot(n, mesh.triangle_normal(node_triangles[i])) > min_dot; };
       // Calls add(node, weight) for the row's nodes in a fixed order; returns their count.

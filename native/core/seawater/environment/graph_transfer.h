@@ -32,6 +32,10 @@ class NodeToVertexTransfer {
   // for a graph not built on `mesh`.
   NodeToVertexTransfer(const SurfaceMesh& mesh, const SurfaceGraph& graph,
                        double radius_factor = 2.0);
+  // The same to other points of the mesh's surface (a map's texel centres) with their normals
+  // (zero: no same-side test), read as "vertices".
+  NodeToVertexTransfer(const SurfaceMesh& mesh, const SurfaceGraph& graph, std::span<const Vec3> points,
+                       std::span<const Vec3> normals, double radius_factor);
 
   std::size_t vertex_count() const { return nearest_.size(); }
   std::size_t node_count() const { return node_count_; }

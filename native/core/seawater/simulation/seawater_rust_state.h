@@ -15,6 +15,15 @@ namespace corrode {
 
 inline constexpr double kImmersionLossPerYear = 0.06e-3;  // metres of steel a year, immersed
 
+// What the rust is at one point of a run: its phases, its years under water and the steel lost.
+struct SeawaterPointState {
+  bool rusted = false;
+  PhaseShares shares{};
+  double years = 0, loss = 0;
+};
+SeawaterPointState seawater_point_state(double magnetite, double hematite, double age_iteration,
+                                        const SeawaterSettings& settings);
+
 // Fills result.loss and result.look from its layers and ages.
 void add_seawater_rust_state(const SurfaceMesh& mesh, const SeawaterSettings& settings, SeawaterResult& result);
 

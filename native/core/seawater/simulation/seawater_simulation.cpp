@@ -15,8 +15,10 @@
 #include "core/seawater/lsystem/derivation.h"
 #include "core/seawater/query/seawater_query.h"
 #include "core/seawater/simulation/current_tendencies.h"
+#include "core/seawater/simulation/seawater_maps.h"
 #include "core/seawater/simulation/seawater_rust_state.h"
 #include "core/util/errors.h"
+#include "core/util/memory_budget.h"
 #include "core/util/random.h"
 #include "core/util/release_storage.h"
 
@@ -33,6 +35,7 @@ void validate(const SeawaterSettings& s) {
   };
   require(s.iterations >= 0 && s.iterations <= 100000, "iterations must be in [0, 100000]");
   require(std::isfinite(s.years) && s.years > 0 && s.years <= 1000, "years must be in (0, 1000]");
+  require(s.map_resolution >= 8 && s.map_resolution <= 16384, "map_resolution must be in [8, 16384]");
   require(s.seed_count >= 1 && s.seed_count <= 1000000, "seed_count must be in [1, 1000000]");
   require(s.seed_quantile >= 0 && s.seed_quantile <= 1, "seed_quantile must be in [0, 1]");
   require(std::isfinite(s.spacing) && s.spacing >= 0, "spacing must be finite and >= 0");
@@ -148,6 +151,15 @@ std::vector<std::uint32_t> seeds_by_position(std::span<const Vec3> positions, st
 SeawaterResult simulate_seawater(const SurfaceMesh& mesh, const std::vector<SurfaceMesh>& occluders,
                                  const SeawaterSettings& settings, Progress& progress) {
   validate(settings);
+  if (!settings.uvs.empty()) {
+    if (settings.uvs.size() != mesh.triangle_count() * 6)
+      throw InvalidInput("uvs must hold one (u, v) per triangle corner");
+    const std::size_t texels = static_cast<std::size_t>(settings.map_resolution) * settings.map_resolution;
+    check_memory_budget(texels * kSeawaterMapBytesPerTexel,
+                        "seawater maps of " + std::to_string(settings.map_resolution) + " x " +
+                            std::to_string(settings.map_resolution) + " texels",
+                        "choose a lower map resolution");
+  }
   FieldSettings field_settings = settings.fields;
   field_settings.seed = settings.seed;
   Progress::Span fields_span(progress, 0.0, 0.5, "fields");
@@ -312,6 +324,14 @@ SeawaterResult simulate_seawater(const SurfaceMesh& mesh, const std::vector<Surf
     node_age.assign(first_rusted.begin(), first_rusted.end());
   }
 
+  if (!settings.uvs.empty()) {
+    SeawaterNodeValues values;
+    for (std::size_t t = 0; t < kRustTypeCount; ++t) values.layer[t] = node_layer[t];
+    values.blister_height = height;
+    values.age = node_age;
+    result.maps = seawater_maps(mesh, settings.uvs, settings.map_resolution, graph, values, settings,
+                                Progress::Span(progress, 0.95, 0.99, "maps"));
+  }
   const NodeToVertexTransfer transfer(mesh, graph);
   for (std::size_t t = 0; t < kRustTypeCount; ++t) {
     result.layer[t] = transfer.smooth(node_layer[t]);

@@ -12,9 +12,11 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "core/appearance/vertex_state.h"
+#include "core/bake/texel_image.h"
 #include "core/fields/environment_fields.h"
 #include "core/mesh/surface_mesh.h"
 #include "core/seawater/lsystem/modules.h"
@@ -31,6 +33,10 @@ inline constexpr int kDefaultCrackLifespan = 0;
 struct SeawaterSettings {
   int iterations = 69;          // derivation steps (seed 000 Fig. 15 runs to 69)
   double years = 5;             // years of immersion the run stands for (its look: seawater_rust_state.h)
+  // With UVs (M * 3 * 2 floats, kept by the caller), the layers per texel of their layout too, at
+  // map_resolution texels a side (seawater_maps.h).
+  std::span<const float> uvs;
+  int map_resolution = 1024;
   std::uint64_t seed = 0;       // seeds, graph sampling, field jitter, salt noise
   FieldSettings fields;         // currents, up, salt scale, rays ... (fields.seed is overridden)
   int steps_per_current = 1;    // q = 1 / frequency of Table 1
@@ -84,6 +90,7 @@ struct SeawaterResult {
   std::vector<float> age;
   std::vector<float> loss;  // metres of steel lost (seawater_rust_state.h)
   VertexRustState look;     // the rust's colour, thickness and front (core/appearance/vertex_state.h)
+  TexelImage maps;          // per texel when UVs are given (seawater_maps.h), else empty
   std::vector<SeawaterStep> history;
   std::size_t graph_nodes = 0;
   double spacing = 0;
