@@ -328,3 +328,42 @@ def test_safe_file_names():
     assert sim.safe_file_name("Bolt.001") == "Bolt.001"
     assert sim.safe_file_name("") == "object"
     assert sim.safe_file_name("...") == "object"
+
+
+def small_plate(size=0.2, cells=16):
+    """A plate `size` metres across whose UVs fill the square."""
+    vertices, triangles = shapes.plane(size=size, cells=cells)
+    uv = (vertices[:, :2] + size / 2) / size
+    return vertices, triangles, uv[triangles].astype(np.float32)
+
+
+def test_the_look_has_the_same_statistics_at_two_resolutions_and_varies_over_millimetres(tmp_path):
+    """A 0.2 m plate of six-year-old rust baked at 256² (0.8 mm texels) and 512² (0.4 mm): seen
+    at 1 mm (both resized to 200²), the colour and the roughness have the same mean and spread,
+    and they vary over millimetres and inside the rust."""
+    vertices, triangles, uvs = small_plate()
+    n = len(vertices)
+    layers = {"rust_goethite": np.full(n, 0.6), "rust_lepidocrocite": np.full(n, 0.3),
+              "rust_magnetite": np.full(n, 0.1), "rust_age": np.full(n, 6.0), "rust_loss": np.full(n, 8e-5)}
+    seen = {}
+    for resolution in (256, 512):
+        (tmp_path / str(resolution)).mkdir()
+        paths = sim.bake_maps(vertices, triangles, uvs, layers, resolution=resolution, margin=2,
+                              directory=str(tmp_path / str(resolution)), name="plate", formats=("png",))
+        at_mm = {}
+        for kind in ("base_color", "roughness"):
+            small = str(tmp_path / f"{kind}_{resolution}_mm.exr")
+            subprocess.run(["oiiotool", paths[kind], "--resize", "200x200", "-d", "float", "-o", small], check=True)
+            text = stats(small)
+            at_mm[kind] = (np.array(stat_row(text, "Avg")), np.array(stat_row(text, "StdDev")))
+        seen[resolution] = at_mm
+    for kind in ("base_color", "roughness"):
+        (mean_a, spread_a), (mean_b, spread_b) = seen[256][kind], seen[512][kind]
+        assert np.allclose(mean_a, mean_b, rtol=0.03, atol=0.005), (kind, mean_a, mean_b)
+        assert np.allclose(spread_a, spread_b, rtol=0.2, atol=0.003), (kind, spread_a, spread_b)
+    mean, spread = seen[512]["base_color"]
+    # Blotches and specks: lightness varies 15-35 % (rust-look.md), about 7-16 % of the sRGB value.
+    assert (spread > 0.07 * mean).all(), (mean, spread)
+    assert mean[0] > mean[1] > mean[2]                      # rust brown, not grey
+    mean, spread = seen[512]["roughness"]
+    assert 0.8 < mean[0] < 0.95 and spread[0] > 0.01, (mean, spread)   # matte, and not one constant

@@ -48,7 +48,7 @@ std::vector<float> signed_front_distance(std::size_t count, std::span<const std:
       const float next = d + static_cast<float>(length);
       if (next < distance[j]) {
         distance[j] = next;
-        queue.push({next, j});
+        if (next < limit) queue.push({next, j});  // one beyond the cap would only be skipped
       }
     });
   }

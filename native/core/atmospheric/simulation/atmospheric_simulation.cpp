@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <initializer_list>
+#include <memory>
 #include <string>
 #include <utility>
 
@@ -110,9 +111,13 @@ AtmosphericResult simulate_atmospheric(const SurfaceMesh& mesh, std::span<const 
   field_settings.pit_share = s.pitting ? s.pit_share : 0.0;
   field_settings.seed = s.seed;
   field_settings.wetness = s.wetness;
-  const TexelFields fields(mesh, surface, field_settings);
-  walk.fields = &fields;
+  auto fields = std::make_unique<const TexelFields>(mesh, surface, field_settings);
+  walk.fields = fields.get();
   WalkResult w = run_corrosion_walk(surface, sampler, s.law, walk, span(progress, 0.4, 0.93, "random walk"));
+  // What only the walk needed goes first (the front below still needs the texels' links).
+  walk.fields = nullptr;
+  fields.reset();
+  release_storage(w.pit);
   const std::size_t count = surface.count();
   // The rust's front along the texels, while their links are still there (docs/look.md).
   std::vector<float> texel_front;
@@ -126,8 +131,6 @@ AtmosphericResult simulate_atmospheric(const SurfaceMesh& mesh, std::span<const 
   // What only the walk needed goes before the maps come, and the maps come in two rounds, the
   // walk's per-texel doubles freed in between, so the run's peak stays near that of the maps.
   surface.release_walk_structures();
-  // Swapped with an empty one to free the storage (= {} would only clear it).
-  release_storage(w.pit);
 
   // Per texel maps: first what the loss and the age make (each texel in parallel, the sums over
   // them in texel order so they come out the same on any thread count).

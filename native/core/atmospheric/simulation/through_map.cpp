@@ -17,24 +17,28 @@ std::vector<float> gaussian(double sigma) {
   return w;
 }
 
-// One separable pass along x (step 1) or y (step width) of value x coverage and of coverage.
-void pass(const std::vector<float>& value, const std::vector<float>& weight, std::vector<float>& out_value,
-          std::vector<float>& out_weight, int width, int height, bool along_x, const std::vector<float>& kernel) {
+// One separable pass along x or y of value x coverage and of coverage, in place: each line is
+// copied out and convolved back, so the pass needs no second map (the run's maps are all alive).
+void pass(std::vector<float>& value, std::vector<float>& weight, int width, int height, bool along_x,
+          const std::vector<float>& kernel) {
   const int radius = static_cast<int>(kernel.size() / 2);
   const int lines = along_x ? height : width, length = along_x ? width : height;
+  const auto index = [&](int line, int i) {
+    return along_x ? static_cast<std::size_t>(line) * width + i : static_cast<std::size_t>(i) * width + line;
+  };
   tbb::parallel_for(0, lines, [&](int line) {
+    std::vector<float> v(length), w(length);
+    for (int i = 0; i < length; ++i) v[i] = value[index(line, i)], w[i] = weight[index(line, i)];
     for (int i = 0; i < length; ++i) {
       float sum = 0, total = 0;
       for (int k = -radius; k <= radius; ++k) {
         const int j = i + k;
         if (j < 0 || j >= length) continue;
-        const std::size_t at = along_x ? static_cast<std::size_t>(line) * width + j : static_cast<std::size_t>(j) * width + line;
-        sum += kernel[k + radius] * value[at];
-        total += kernel[k + radius] * weight[at];
+        sum += kernel[k + radius] * v[j];
+        total += kernel[k + radius] * w[j];
       }
-      const std::size_t here = along_x ? static_cast<std::size_t>(line) * width + i : static_cast<std::size_t>(i) * width + line;
-      out_value[here] = sum;
-      out_weight[here] = total;
+      value[index(line, i)] = sum;
+      weight[index(line, i)] = total;
     }
   });
 }
@@ -85,12 +89,13 @@ void through_field(std::vector<float>& through, const std::vector<float>& thinne
   const std::size_t n = through.size();
   if (sigma_texels > 0.25) {  // texels larger than the smoothing: the indicator as it is
     const std::vector<float> kernel = gaussian(sigma_texels);
-    std::vector<float> value(n), weight(n), value2(n), weight2(n);
-    for (std::size_t i = 0; i < n; ++i) value[i] = through[i] * coverage[i];
-    pass(value, coverage, value2, weight2, width, height, true, kernel);
-    pass(value2, weight2, value, weight, width, height, false, kernel);
+    std::vector<float>& value = through;  // smoothed in place
+    std::vector<float> weight(coverage);
+    for (std::size_t i = 0; i < n; ++i) value[i] *= coverage[i];
+    pass(value, weight, width, height, true, kernel);
+    pass(value, weight, width, height, false, kernel);
     for (std::size_t i = 0; i < n; ++i)
-      if (coverage[i] > 0 && weight[i] > 1e-12f) through[i] = std::clamp(value[i] / weight[i], 0.0f, 1.0f);
+      through[i] = coverage[i] > 0 && weight[i] > 1e-12f ? std::clamp(value[i] / weight[i], 0.0f, 1.0f) : 0.0f;
   }
   for (std::size_t i = 0; i < n; ++i)
     if (coverage[i] > 0) through[i] = std::max(through[i], kThinnedShare * std::clamp(thinned[i], 0.0f, 1.0f));

@@ -19,7 +19,8 @@ inline constexpr double kLooseScrap = 30e-6;       // m^2: enclosed scraps below
 
 // through (width x height, image order) holds the walk's hole indicator (1 through, 0 not) on the
 // surface and `thinned` its loss / thickness; coverage is 1 on the surface, 0 off it. Makes
-// through max(smoothed indicator, kThinnedShare x thinned), the taps off the surface left out.
+// through max(smoothed indicator, kThinnedShare x thinned), the taps off the surface left out
+// (and 0 off the surface).
 // texel_area: m^2 a texel stands for (the scraps' size).
 void through_field(std::vector<float>& through, const std::vector<float>& thinned, const std::vector<float>& coverage,
                    int width, int height, double sigma_texels, double texel_area);
