@@ -26,13 +26,26 @@ float TexelMapSampler::at(int x, int y) const {
   if (same_size_) return layer_.values[static_cast<std::size_t>(y) * w + x];
   // The bake texel's centre in the map's texel units.
   const double sx = (x + 0.5) * w / bake_width_, sy = (y + 0.5) * h / bake_height_;
-  if (mode_ == Resampling::nearest) {
-    const int ix = std::clamp(static_cast<int>(sx), 0, w - 1), iy = std::clamp(static_cast<int>(sy), 0, h - 1);
-    return layer_.values[static_cast<std::size_t>(iy) * w + ix];
-  }
   const double fx = sx - 0.5, fy = sy - 0.5;
   const int x0 = static_cast<int>(std::floor(fx)), y0 = static_cast<int>(std::floor(fy));
   const double tx = fx - x0, ty = fy - y0;
+  if (mode_ == Resampling::nearest) {
+    const int ix = std::clamp(static_cast<int>(sx), 0, w - 1), iy = std::clamp(static_cast<int>(sy), 0, h - 1);
+    const std::size_t nearest = static_cast<std::size_t>(iy) * w + ix;
+    if (!coverage_ || coverage_->values[nearest] > 0) return layer_.values[nearest];
+    // A bake texel on the surface whose nearest map texel is off it (at an island's border):
+    // the nearest of the four around that is on the surface, not the 0 off it (an age of 0 is
+    // rust from the start).
+    double best = -1;
+    std::size_t chosen = nearest;
+    for (int k = 0; k < 4; ++k) {
+      const int jx = std::clamp(x0 + (k & 1), 0, w - 1), jy = std::clamp(y0 + (k >> 1), 0, h - 1);
+      const std::size_t i = static_cast<std::size_t>(jy) * w + jx;
+      const double wk = ((k & 1) ? tx : 1 - tx) * ((k >> 1) ? ty : 1 - ty);
+      if (coverage_->values[i] > 0 && wk > best) best = wk, chosen = i;
+    }
+    return layer_.values[chosen];
+  }
   double sum = 0, weight = 0;
   for (int k = 0; k < 4; ++k) {
     const int ix = std::clamp(x0 + (k & 1), 0, w - 1), iy = std::clamp(y0 + (k >> 1), 0, h - 1);

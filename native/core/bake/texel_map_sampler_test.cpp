@@ -41,6 +41,18 @@ TEST(TexelMapSampler, CoverageKeepsValuesOffTheSurfaceOut) {
   EXPECT_FLOAT_EQ(s.at(1, 0), 8.f);  // the off-surface 0 does not darken the border
 }
 
+TEST(TexelMapSampler, NearestTakesATexelOnTheSurfaceAtAnIslandsBorder) {
+  // 3 x 1: the first texel off the surface (its age 0 is no rust), then ages 5 and 7.
+  const std::vector<float> v{0, 5, 7}, on{0, 1, 1};
+  const TexelLayer age{"age", 3, 1, v}, coverage{"coverage", 3, 1, on};
+  const TexelMapSampler s(age, &coverage, 6, 1);
+  EXPECT_EQ(s.at(1, 0), 5.f);  // map x 0.75: nearest is the off-surface texel, its neighbour is taken
+  EXPECT_EQ(s.at(2, 0), 5.f);
+  EXPECT_EQ(s.at(5, 0), 7.f);
+  const TexelMapSampler without(age, nullptr, 6, 1);
+  EXPECT_EQ(without.at(1, 0), 0.f);  // without a coverage map, the nearest as it is
+}
+
 TEST(TexelMapSampler, RefusesInconsistentMaps) {
   const std::vector<float> v{0, 1, 2};
   EXPECT_THROW(TexelMapSampler(TexelLayer{"loss", 2, 2, v}, nullptr, 4, 4), InvalidInput);
