@@ -107,6 +107,23 @@ def test_seawater_bake_writes_the_maps_and_switches_the_material():
     assert all(p.startswith(os.path.realpath(folder)) for p in loaded), loaded
 
 
+def test_a_seawater_run_with_uvs_is_baked_from_its_maps_with_their_coverage():
+    obj = ct.torus(name="Mapped", segments=48, rings=16)
+    ct.add_current(obj, direction=(1, 0, 0))
+    obj.corrode.iterations = 20
+    obj.corrode.resolution = 128
+    ct.make_active(obj)
+    assert bpy.ops.corrode.uv_create() == {'FINISHED'}
+    assert bpy.ops.corrode.simulate() == {'FINISHED'}
+    # The maps' coverage goes with them: resampled to another size, the texels off the islands
+    # (age 0 there, which would be rust from the start) stay out of the islands' borders.
+    layers = ct.submodule("blender.bake_geometry").read_texel_maps(obj)
+    assert {"coverage", "age", "front", "pit"} <= set(layers), sorted(layers)
+    assert layers["coverage"].shape == (128, 128)
+    assert _bake(obj, _folder("bake_mapped"), resolution=256, margin=4, formats={'EXR'}) == {'FINISHED'}
+    assert _report(obj)["resolution"] == 256
+
+
 def test_baked_colour_loads_upright_where_the_rust_is():
     obj = _seawater_torus(iterations=50)
     folder = _folder("bake_upright")

@@ -16,10 +16,11 @@ from . import map_images, mesh_io, naming
 BAKE_LAYERS = {f"rust_{name}": name for name in (
     "magnetite", "hematite", "goethite", "lepidocrocite", "maghemite",
     "deposit", "pit", "crack", "blister", "loss", "hole", "age", "thickness", "front")}
-# Per-texel channels of a run's packed maps the bake uses (map_images.py).
+# Per-texel channels of a run's packed maps the bake uses (map_images.py); "coverage" keeps the
+# texels off the islands out when the bake's resolution is not the maps' (docs/baking.md).
 BAKE_TEXEL_LAYERS = ("loss", "hole", "age", "magnetite", "hematite", "goethite", "lepidocrocite", "maghemite",
                      "front", "through", "thickness", "color_r", "color_g", "color_b", "pit", "crack", "blister",
-                     "deposit")
+                     "deposit", "coverage")
 
 
 def _corner_normals(mesh, loops):
