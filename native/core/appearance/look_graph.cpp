@@ -615,21 +615,11 @@ struct LookEvaluator::State {
           const float bx = at(b, 0, i), by = at(b, 1, i), bz = at(b, 2, i);
           float x = 0, y = 0, z = 0, v = 0;
           switch (op.operation) {
-            case vAdd: x = ax + bx, y = ay + by, z = az + bz; break;
-            case vSubtract: x = ax - bx, y = ay - by, z = az - bz; break;
-            case vMultiply: x = ax * bx, y = ay * by, z = az * bz; break;
             case vDivide: x = safe_divide(ax, bx), y = safe_divide(ay, by), z = safe_divide(az, bz); break;
-            case vScale: {
-              const float s = at(scale, 0, i);
-              x = ax * s, y = ay * s, z = az * s;
-              break;
-            }
-            case vMultiplyAdd: x = ax * bx + at(c, 0, i), y = ay * by + at(c, 1, i), z = az * bz + at(c, 2, i); break;
             case vDot: v = ax * bx + ay * by + az * bz; break;
             case vLength: v = std::sqrt(ax * ax + ay * ay + az * az); break;
-            case vMinimum: x = min_of(ax, bx), y = min_of(ay, by), z = min_of(az, bz); break;
-            case vMaximum: x = max_of(ax, bx), y = max_of(ay, by), z = max_of(az, bz); break;
             case vAbsolute: x = std::fabs(ax), y = std::fabs(ay), z = std::fabs(az); break;
+            default: break;  // the componentwise ones went through vector_componentwise above
           }
           ox[i] = x, oy[i] = y, oz[i] = z, value[i] = v;
         }
