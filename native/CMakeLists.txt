@@ -2,6 +2,20 @@
 file(GLOB_RECURSE CORRODE_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
 list(FILTER CORRODE_CORE_SOURCES EXCLUDE REGEX "_test\\.cpp$")
 add_library(corrode_core STATIC ${CORRODE_CORE_SOURCES})
+# The Noise Texture's lanes, built again for AVX2 and AVX-512F (core/appearance/noise_lanes.h),
+# with no FMA contraction so every build gives the baseline's bits. Their 64-byte vectors pass only
+# between inlined functions, so the ABI note on them (-Wpsabi) does not apply.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/core/appearance/noise_lanes_avx2.cpp
+    PROPERTIES COMPILE_OPTIONS "-mavx2;-ffp-contract=off;-Wno-psabi")
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/core/appearance/noise_lanes_avx512.cpp
+    PROPERTIES COMPILE_OPTIONS "-mavx512f;-ffp-contract=off")
+endif()
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/core/appearance/noise_lanes_baseline.cpp
+  PROPERTIES COMPILE_OPTIONS "-Wno-psabi;-ffp-contract=off")
+# The look's program has AVX2 and AVX-512F builds too (target attributes); AVX-512F brings FMA.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/core/appearance/look_graph.cpp
+  PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 target_include_directories(corrode_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(corrode_core PRIVATE CORRODE_EMBREE_MAJOR=${CORRODE_EMBREE_MAJOR})
 # ISA-L's igzip (and zlib, for the CRCs and the high levels) deflates the baked PNG maps and the

@@ -8,6 +8,7 @@
 // bit-identical; the rest differs from Cycles only by float rounding (~1e-7).
 #include "core/appearance/blender_noise.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -117,7 +118,57 @@ void visit_cell(std::int32_t X, std::int32_t Y, std::int32_t Z, NoiseTexture::La
 
 }  // namespace
 
-NoiseTexture::NoiseTexture(const NoiseTextureSettings& settings) : settings_(settings) {}
+NoiseTexture::NoiseTexture(const NoiseTextureSettings& settings) : settings_(settings), lanes_(select_noise_lanes()) {
+  band_.fill(1.0f);
+  if (settings.finest_length > 0 && std::isfinite(settings.finest_length) && settings.scale > 0) {
+    for (int i = 0; i < 17; ++i) {
+      const double cell = 1.0 / (settings.scale * std::ldexp(1.0, i));
+      band_[i] = static_cast<float>(std::clamp(std::log2(cell / settings.finest_length), 0.0, 1.0));
+    }
+  }
+  // The octaves as fac() below walks them, in float; an octave's amplitude carries its weight
+  // under the band limit (amplitude x 1 where it is drawn in full).
+  plan_.scale = static_cast<float>(settings.scale);
+  const float detail = std::fmin(std::fmax(static_cast<float>(settings.detail), 0.0f), 15.0f);
+  const float roughness = std::fmin(std::fmax(static_cast<float>(settings.roughness), 0.0f), 1.0f);
+  plan_.octaves = static_cast<int>(detail);
+  float frequency = 1.0f, amplitude = 1.0f, max_amplitude = 0.0f;
+  for (int i = 0; i <= plan_.octaves; ++i) {
+    plan_.frequency[i] = frequency;
+    plan_.amplitude[i] = amplitude * band_[i];
+    max_amplitude += amplitude;
+    amplitude *= roughness;
+    frequency *= 2.0f;
+  }
+  plan_.frequency[plan_.octaves + 1] = frequency;
+  plan_.amplitude[plan_.octaves + 1] = amplitude * band_[plan_.octaves + 1];
+  plan_.max_amplitude = max_amplitude;
+  plan_.remainder = detail - std::floor(detail);
+  plan_.max_amplitude_fraction = max_amplitude + amplitude;
+  // The finest octave's coordinates stay under 100000 (no wrap in Blender 4.x, exact in int):
+  // the frequencies are powers of two, so the bound divides exactly.
+  const float finest = plan_.frequency[plan_.remainder != 0.0f ? plan_.octaves + 1 : plan_.octaves];
+  plan_.coordinate_bound = 100000.0f / finest;
+}
+
+void NoiseTexture::fac(const float* x, const float* y, const float* z, float* out, std::size_t n) {
+  std::size_t i = 0;
+  for (; i + kNoiseLanes <= n; i += kNoiseLanes)
+    if (!lanes_(x + i, y + i, z + i, out + i, plan_, lane_cells_.data()))
+      for (std::size_t k = i; k < i + kNoiseLanes; ++k) out[k] = static_cast<float>(fac(Vec3{x[k], y[k], z[k]}));
+  if (i == n) return;
+  // The last few: padded with the last point (its cell, so coarse octaves still share one).
+  float px[kNoiseLanes], py[kNoiseLanes], pz[kNoiseLanes], value[kNoiseLanes];
+  for (std::size_t k = 0; k < kNoiseLanes; ++k) {
+    const std::size_t from = std::min(i + k, n - 1);
+    px[k] = x[from], py[k] = y[from], pz[k] = z[from];
+  }
+  if (lanes_(px, py, pz, value, plan_, lane_cells_.data())) {
+    for (std::size_t k = i; k < n; ++k) out[k] = value[k - i];
+  } else {
+    for (std::size_t k = i; k < n; ++k) out[k] = static_cast<float>(fac(Vec3{x[k], y[k], z[k]}));
+  }
+}
 
 double NoiseTexture::fac(const Vec3& position) {
   const NoiseTextureSettings& settings = settings_;
@@ -133,7 +184,9 @@ double NoiseTexture::fac(const Vec3& position) {
   float frequency = 1.0f, amplitude = 1.0f, max_amplitude = 0.0f, sum = 0.0f;
   const int octaves = static_cast<int>(detail);
   for (int i = 0; i <= octaves; ++i) {
-    sum += amplitude * signed_noise(frequency * px, frequency * py, frequency * pz, settings.wrap_coordinates, cells_[i]);
+    const float drawn = amplitude * band_[i];  // 0: left out, its mean
+    if (drawn != 0.0f)
+      sum += drawn * signed_noise(frequency * px, frequency * py, frequency * pz, settings.wrap_coordinates, cells_[i]);
     max_amplitude += amplitude;
     amplitude *= roughness;
     frequency *= 2.0f;
@@ -142,7 +195,10 @@ double NoiseTexture::fac(const Vec3& position) {
   const float remainder = detail - std::floor(detail);
   if (remainder == 0.0f) return fac;
   // Fractional detail: blend towards the normalized sum with one more octave.
-  const float sum2 = sum + amplitude * signed_noise(frequency * px, frequency * py, frequency * pz, settings.wrap_coordinates, cells_[octaves + 1]);
+  const float drawn = amplitude * band_[octaves + 1];
+  const float sum2 = drawn == 0.0f ? sum
+                                   : sum + drawn * signed_noise(frequency * px, frequency * py, frequency * pz,
+                                                                settings.wrap_coordinates, cells_[octaves + 1]);
   const float fac2 = 0.5f * sum2 / (max_amplitude + amplitude) + 0.5f;
   return fac + remainder * (fac2 - fac);
 }

@@ -9,8 +9,10 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 
+#include "core/appearance/noise_lanes.h"
 #include "core/math/vec3.h"
 
 namespace corrode {
@@ -24,6 +26,11 @@ struct NoiseTextureSettings {
   // |position * scale| * 2^octave < 100000 for every octave, i.e. for all ordinary objects at
   // moderate detail; beyond that true follows 4.x (4.3 measured), false follows 3.4.
   bool wrap_coordinates = true;
+  // Band limit: octaves whose lattice cell (1 / (scale * 2^octave), in the position's units) is
+  // shorter than this are left out (their mean, 0; the sum keeps the full detail's
+  // normalisation), fading in over the octave above. A map cannot hold detail finer than its
+  // texels: drawn there, it aliases into per-texel noise. 0 draws every octave, as the node does.
+  double finest_length = 0.0;
 };
 
 // The node's Fac output at `position` (the vector fed to it, e.g. Object coordinates), in [0, 1]
@@ -38,6 +45,10 @@ class NoiseTexture {
  public:
   explicit NoiseTexture(const NoiseTextureSettings& settings);
   double fac(const Vec3& position);
+  // Fac at n positions given as planes (x[i], y[i], z[i]) into out: the values fac() gives, 16
+  // at a time in SIMD lanes (noise_lanes.h), one by one where a lane would not be exact.
+  void fac(const float* x, const float* y, const float* z, float* out, std::size_t n);
+  const NoiseLanesPlan& lanes_plan() const { return plan_; }
 
   // The gradients at the 8 corners of the lattice cell an octave last visited (corner c is
   // (x + (c & 1), y + (c >> 1 & 1), z + (c >> 2))), by component so four corners load at once.
@@ -49,7 +60,11 @@ class NoiseTexture {
 
  private:
   NoiseTextureSettings settings_;
+  std::array<float, 17> band_{};  // each octave's weight under the band limit (1: drawn in full)
   std::array<LatticeCell, 17> cells_{};  // octaves 0..15 and the fractional one
+  NoiseLanesPlan plan_;
+  NoiseLanesKernel lanes_;
+  std::array<NoiseLanesCell, 17> lane_cells_{};
 };
 
 }  // namespace corrode

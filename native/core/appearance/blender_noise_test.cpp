@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <vector>
 
 namespace corrode {
 namespace {
@@ -154,6 +155,116 @@ TEST(BlenderNoise, CachedRowEvaluatorIsBitIdentical) {
       const double cached = row.fac(p), fresh = noise_texture_fac(p, s);
       ASSERT_EQ(cached, fresh) << "detail " << detail << " at call " << i;
     }
+  }
+}
+
+// Every build of the 16 lanes the CPU runs gives fac()'s bits: along rows (every lane in one
+// cell at the coarse octaves, neighbouring cells at the fine ones), scattered points, negative
+// coordinates and lattice points, whole and fractional detail, roughness at its ends; and the
+// lanes refuse, writing nothing, where a coordinate is beyond their exact range or not a number.
+TEST(BlenderNoise, LanesGiveTheScalarBitsInEveryBuild) {
+  NoiseLanesBuild builds[3];
+  const int build_count = noise_lanes_builds(builds);
+  ASSERT_GE(build_count, 1);
+  EXPECT_STREQ(builds[build_count - 1].name, "baseline");
+  constexpr int n = 4096;
+  std::vector<float> x(n), y(n), z(n);
+  std::mt19937 random(5);
+  std::uniform_real_distribution<float> anywhere(-3.0f, 3.0f);
+  for (int i = 0; i < n; ++i) {
+    if (i < n / 2) {  // a row of texels 0.25 mm apart
+      x[i] = -0.3f + 2.5e-4f * static_cast<float>(i), y[i] = 0.125f, z[i] = -0.07f;
+    } else if (i < n / 2 + 64) {  // lattice points and their neighbours
+      x[i] = static_cast<float>(i % 4) - 1.0f, y[i] = static_cast<float>(i % 3), z[i] = i % 2 ? 0.0f : -2.0f;
+    } else {
+      x[i] = anywhere(random), y[i] = anywhere(random), z[i] = anywhere(random);
+    }
+  }
+  for (const double scale : {5.0, 37.0, 1000.0})
+    for (const double detail : {0.0, 2.0, 2.5, 5.0, 15.0})
+      for (const double roughness : {0.0, 0.5, 0.6, 1.0}) {
+        const NoiseTextureSettings s = settings(scale, detail, roughness);
+        NoiseTexture scalar(s);
+        std::vector<float> expected(n);
+        for (int i = 0; i < n; ++i) expected[i] = static_cast<float>(scalar.fac(Vec3{x[i], y[i], z[i]}));
+        {  // through NoiseTexture, with an odd count so the padded tail runs too
+          NoiseTexture lanes(s);
+          std::vector<float> out(n - 5);
+          lanes.fac(x.data(), y.data(), z.data(), out.data(), out.size());
+          for (std::size_t i = 0; i < out.size(); ++i)
+            ASSERT_EQ(out[i], expected[i]) << "NoiseTexture, scale " << scale << " detail " << detail << " at " << i;
+        }
+        for (int b = 0; b < build_count; ++b) {
+          // Each build on its own, 16 points a call, a fresh cell cache as a new texture has.
+          NoiseTexture planned(s);
+          std::vector<NoiseLanesCell> cells(17);
+          for (int i = 0; i + kNoiseLanes <= n; i += kNoiseLanes) {
+            float out[kNoiseLanes];
+            const bool exact = builds[b].kernel(&x[i], &y[i], &z[i], out, planned.lanes_plan(), cells.data());
+            if (scale * 3.0 * std::pow(2.0, detail + 1) < 1e5) {
+              ASSERT_TRUE(exact) << builds[b].name;
+            }
+            if (!exact) continue;
+            for (int k = 0; k < kNoiseLanes; ++k)
+              ASSERT_EQ(out[k], expected[i + k]) << builds[b].name << ", scale " << scale << " detail " << detail
+                                                 << " roughness " << roughness << " at " << i + k;
+          }
+        }
+      }
+  // Beyond the exact range (and for NaN) each build refuses; fac() then takes the scalar path.
+  NoiseTexture wide(settings(30.0, 0.0, 0.6));
+  float far_x[kNoiseLanes], zeros[kNoiseLanes] = {}, out[kNoiseLanes];
+  for (int k = 0; k < kNoiseLanes; ++k) far_x[k] = k == 7 ? 60001.5781f : 0.5f;
+  for (int b = 0; b < build_count; ++b) {
+    std::vector<NoiseLanesCell> cells(17);
+    std::fill(out, out + kNoiseLanes, -1.0f);
+    EXPECT_FALSE(builds[b].kernel(far_x, zeros, zeros, out, wide.lanes_plan(), cells.data())) << builds[b].name;
+    EXPECT_EQ(out[0], -1.0f) << builds[b].name;
+    far_x[7] = std::nanf("");
+    EXPECT_FALSE(builds[b].kernel(far_x, zeros, zeros, out, wide.lanes_plan(), cells.data())) << builds[b].name;
+    far_x[7] = 60001.5781f;
+  }
+  wide.fac(far_x, zeros, zeros, out, kNoiseLanes);
+  EXPECT_EQ(out[7], static_cast<float>(noise_texture_fac(Vec3{60001.5781f, 0.0, 0.0}, settings(30.0, 0.0, 0.6))));
+  EXPECT_EQ(out[0], static_cast<float>(noise_texture_fac(Vec3{0.5, 0.0, 0.0}, settings(30.0, 0.0, 0.6))));
+}
+
+// The band limit leaves out the octaves finer than the length it is given: none when it is below
+// the finest octave's cell (the same bits as without it), all when it is above the coarsest (the
+// mean, 0.5, everywhere), and the variation falls as it grows; the lanes honour it bit for bit.
+TEST(BlenderNoise, BandLimitLeavesOutTheOctavesFinerThanItsLength) {
+  constexpr int n = 2048;
+  std::vector<float> x(n), y(n), z(n);
+  for (int i = 0; i < n; ++i) x[i] = 1e-4f * static_cast<float>(i), y[i] = 0.01f * std::sin(0.1f * static_cast<float>(i)), z[i] = 0.3f;
+  const auto deviation = [&](const std::vector<float>& v) {
+    double mean = 0, square = 0;
+    for (const float f : v) mean += f, square += static_cast<double>(f) * f;
+    mean /= n;
+    return std::sqrt(std::max(0.0, square / n - mean * mean));
+  };
+  // Scale 100: octave i's cell is 10 mm / 2^i; detail 4.5 reaches 0.3125 mm.
+  NoiseTextureSettings s = settings(100.0, 4.5, 0.55);
+  double previous = 1e9;
+  for (const double finest : {0.0, 1e-4, 0.5e-3, 1.5e-3, 4e-3, 30e-3}) {
+    s.finest_length = finest;
+    NoiseTexture lanes(s), scalar(s), unlimited(settings(100.0, 4.5, 0.55));
+    std::vector<float> out(n);
+    lanes.fac(x.data(), y.data(), z.data(), out.data(), n);
+    for (int i = 0; i < n; ++i) {
+      const float one = static_cast<float>(scalar.fac(Vec3{x[i], y[i], z[i]}));
+      ASSERT_EQ(out[i], one) << "finest " << finest << " at " << i;
+      if (finest <= 1e-4) {
+        ASSERT_EQ(one, static_cast<float>(unlimited.fac(Vec3{x[i], y[i], z[i]})));
+      }
+      if (finest >= 30e-3) {
+        ASSERT_EQ(one, 0.5f);
+      }
+    }
+    const double d = deviation(out);
+    if (finest >= 0.5e-3 && finest < 30e-3) {  // from here on each drops octaves
+      EXPECT_LT(d, previous) << "finest " << finest;
+    }
+    previous = d;
   }
 }
 

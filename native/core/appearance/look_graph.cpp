@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/util/cpu_features.h"
 #include "core/util/errors.h"
 
 namespace corrode {
@@ -387,7 +388,7 @@ std::size_t LookGraph::output(std::string_view name) const {
 
 namespace {
 
-constexpr std::size_t kChunk = 256;  // points per pass over the program: every slot's chunk stays in L2
+constexpr std::size_t kChunk = 1024;  // points per pass over the program: its live planes stay in L2
 
 // Cycles' kernel/svm/math_util.h, in float.
 inline float safe_divide(float a, float b) { return b != 0.0f ? a / b : 0.0f; }
@@ -398,12 +399,12 @@ inline float max_of(float a, float b) { return (a >= b || b != b) ? a : b; }
 // out[i] = f(a, b, c) over a chunk, each operand one value for all points (uniform) or one per
 // point: the operation and the operands' kinds are chosen once per pass, so the loop vectorizes.
 template <bool UA, bool UB, bool UC, class F>
-inline void points_loop(float* __restrict out, std::size_t n, const float* a, const float* b, const float* c, F f) {
+[[gnu::always_inline]] inline void points_loop(float* __restrict out, std::size_t n, const float* a, const float* b, const float* c, F f) {
   for (std::size_t i = 0; i < n; ++i) out[i] = f(a[UA ? 0 : i], b[UB ? 0 : i], c[UC ? 0 : i]);
 }
 
 template <class F>
-void for_points(float* out, std::size_t n, const float* a, bool ua, const float* b, bool ub, const float* c, bool uc,
+[[gnu::always_inline]] inline void for_points(float* out, std::size_t n, const float* a, bool ua, const float* b, bool ub, const float* c, bool uc,
                 F f) {
   switch ((ua ? 1 : 0) | (ub ? 2 : 0) | (uc ? 4 : 0)) {
     case 0: points_loop<false, false, false>(out, n, a, b, c, f); break;
@@ -417,6 +418,15 @@ void for_points(float* out, std::size_t n, const float* a, bool ua, const float*
   }
 }
 
+// Cycles' safe_powf. pow(1, y) and pow(x, 0) are 1 and pow(x, 1) is x (C99 F.9.4.4, which glibc
+// keeps), so those need no call: the bake's end state raises a share of 1 at every texel.
+inline float power(float a, float b) {
+  if (a == 1.0f || b == 0.0f) return 1.0f;
+  if (b == 1.0f) return a;
+  return (a < 0.0f && b != static_cast<float>(static_cast<int>(b))) ? 0.0f : std::pow(a, b);
+}
+inline float safe_sqrt(float a) { return a > 0.0f ? std::sqrt(a) : 0.0f; }
+
 inline float math(int op, float a, float b, float c) {
   switch (op) {
     case kAdd: return a + b;
@@ -424,8 +434,8 @@ inline float math(int op, float a, float b, float c) {
     case kMultiply: return a * b;
     case kDivide: return safe_divide(a, b);
     case kMultiplyAdd: return a * b + c;
-    case kPower: return (a < 0.0f && b != static_cast<float>(static_cast<int>(b))) ? 0.0f : std::pow(a, b);
-    case kSqrt: return a > 0.0f ? std::sqrt(a) : 0.0f;
+    case kPower: return power(a, b);
+    case kSqrt: return safe_sqrt(a);
     case kAbsolute: return std::fabs(a);
     case kExponent: return std::exp(a);
     case kMinimum: return min_of(a, b);
@@ -482,20 +492,61 @@ struct LookEvaluator::State {
   std::vector<std::array<float*, 3>> outputs;
   std::vector<std::unique_ptr<NoiseTexture>> noise;  // per operation: Noise only
   std::vector<NoiseTextureSettings> noise_settings;
+  LookProgramBuild build = look_program_builds().front();
+  double finest_length = 0;  // the noises' band limit (NoiseTextureSettings::finest_length)
 
   explicit State(const LookGraph& g) : graph(g) {
     const auto& slots = g.slots();
-    std::size_t planes = 0;
-    for (const auto& s : slots) planes += s.kind == LookValueKind::Vector ? 3 : 1;
-    storage.assign(planes * kChunk, 0.0f);
+    const auto& operations = g.operations();
     own.resize(slots.size());
     read.resize(slots.size());
     uniform.assign(slots.size(), 0);
-    float* next = storage.data();
+    // Constants and group inputs hold one value (element 0; a varying input is read in place).
+    // An operation's outputs take planes from a pool when written and give them back after their
+    // last reader, so the planes a chunk keeps live stay in the L1 cache.
+    constexpr std::size_t kNever = static_cast<std::size_t>(-1);
+    std::vector<std::size_t> last_read(slots.size(), kNever), written_by(slots.size(), kNever);
+    for (std::size_t k = 0; k < operations.size(); ++k) {
+      for (std::uint8_t i = 0; i < operations[k].in_count; ++i) last_read[operations[k].in[i]] = k;
+      for (std::uint8_t i = 0; i < operations[k].out_count; ++i) written_by[operations[k].out[i]] = k;
+    }
+    for (std::size_t o = 0; o < g.outputs().size(); ++o) last_read[g.output_slot(o)] = operations.size();
+    std::vector<std::size_t> plane_of(slots.size() * 3, kNever), free_planes;
+    std::size_t planes = 0;
+    const auto components = [&](std::size_t slot) { return slots[slot].kind == LookValueKind::Vector ? 3 : 1; };
+    for (std::size_t k = 0; k < operations.size(); ++k) {
+      const LookGraph::Operation& op = operations[k];
+      for (std::uint8_t i = 0; i < op.out_count; ++i)
+        for (int c = 0; c < components(op.out[i]); ++c) {
+          std::size_t plane = planes;
+          if (free_planes.empty()) {
+            ++planes;
+          } else {
+            plane = free_planes.back();
+            free_planes.pop_back();
+          }
+          plane_of[3 * op.out[i] + static_cast<std::size_t>(c)] = plane;
+        }
+      // After the operation, the planes nothing reads again (its inputs read last here, its own
+      // outputs nobody reads).
+      const auto release = [&](std::uint32_t slot) {
+        if (written_by[slot] == kNever || plane_of[3 * slot] == kNever) return;
+        if (last_read[slot] != k && !(last_read[slot] == kNever && written_by[slot] == k)) return;
+        for (int c = 0; c < components(slot); ++c) free_planes.push_back(plane_of[3 * slot + static_cast<std::size_t>(c)]);
+        last_read[slot] = kNever - 1;  // released once
+      };
+      for (std::uint8_t i = 0; i < op.in_count; ++i) release(op.in[i]);
+      for (std::uint8_t i = 0; i < op.out_count; ++i) release(op.out[i]);
+    }
+    storage.assign(planes * kChunk + slots.size() * 3, 0.0f);
+    float* single = storage.data() + planes * kChunk;
     for (std::size_t s = 0; s < slots.size(); ++s) {
-      const int components = slots[s].kind == LookValueKind::Vector ? 3 : 1;
-      for (int c = 0; c < components; ++c, next += kChunk) own[s][c] = next;
-      for (int c = components; c < 3; ++c) own[s][c] = own[s][0];
+      const int n = components(s);
+      for (int c = 0; c < n; ++c) {
+        const std::size_t plane = plane_of[3 * s + static_cast<std::size_t>(c)];
+        own[s][c] = plane == kNever ? single + 3 * s + c : storage.data() + plane * kChunk;
+      }
+      for (int c = n; c < 3; ++c) own[s][c] = own[s][0];
       read[s] = {own[s][0], own[s][1], own[s][2]};
       if (slots[s].constant) {
         for (int c = 0; c < 3; ++c) own[s][c][0] = slots[s].value[c];
@@ -507,6 +558,27 @@ struct LookEvaluator::State {
     outputs.assign(g.outputs().size(), {nullptr, nullptr, nullptr});
     noise.resize(g.operations().size());
     noise_settings.resize(g.operations().size());
+  }
+
+  // The operations over the chunk, in the widest build the CPU runs (the loops vectorise, and
+  // each build does the same float operations in the same order: no FMA contraction).
+  [[gnu::always_inline]] void program_body(std::size_t n) {
+    const auto& operations = graph.operations();
+    for (std::size_t k = 0; k < operations.size(); ++k) execute(k, operations[k], n);
+  }
+  void program_baseline(std::size_t n) { program_body(n); }
+#if defined(CORRODE_AVX2_BUILDS)
+  __attribute__((target("avx2"))) void program_avx2(std::size_t n) { program_body(n); }
+  __attribute__((target("avx512f"))) void program_avx512(std::size_t n) { program_body(n); }
+#endif
+  void program(std::size_t n) {
+    switch (build) {
+#if defined(CORRODE_AVX2_BUILDS)
+      case LookProgramBuild::Avx512f: program_avx512(n); return;
+      case LookProgramBuild::Avx2: program_avx2(n); return;
+#endif
+      default: program_baseline(n); return;
+    }
   }
 
   // Points [begin, begin + n) of the run.
@@ -525,8 +597,7 @@ struct LookEvaluator::State {
         uniform[s] = 1;
       }
     }
-    const auto& operations = graph.operations();
-    for (std::size_t k = 0; k < operations.size(); ++k) execute(k, operations[k], n);
+    program(n);
     for (std::size_t o = 0; o < outputs.size(); ++o) {
       if (!outputs[o][0]) continue;
       const std::uint32_t s = graph.output_slot(o);
@@ -546,9 +617,9 @@ struct LookEvaluator::State {
 
   // The vector operations that work component by component, as three point loops; false for
   // the others.
-  bool vector_componentwise(const LookGraph::Operation& op, std::uint32_t a, std::uint32_t b, std::uint32_t c,
+  [[gnu::always_inline]] bool vector_componentwise(const LookGraph::Operation& op, std::uint32_t a, std::uint32_t b, std::uint32_t c,
                             std::uint32_t scale, std::size_t count) {
-    const auto run = [&](auto f, std::uint32_t third) {
+    const auto run = [&](auto f, std::uint32_t third) __attribute__((always_inline)) {
       for (int k = 0; k < 3; ++k)
         for_points(own[op.out[0]][k], count, read[a][k], uniform[a], read[b][k], uniform[b], read[third][third == scale ? 0 : k],
                    uniform[third], f);
@@ -565,7 +636,7 @@ struct LookEvaluator::State {
     }
   }
 
-  void execute(std::size_t index, const LookGraph::Operation& op, std::size_t n) {
+  [[gnu::always_inline]] void execute(std::size_t index, const LookGraph::Operation& op, std::size_t n) {
     bool all_uniform = true;
     for (std::uint8_t k = 0; k < op.in_count; ++k) all_uniform = all_uniform && uniform[op.in[k]];
     const std::size_t count = all_uniform ? 1 : n;
@@ -580,7 +651,7 @@ struct LookEvaluator::State {
       case Code::Math: {
         float* out = own[op.out[0]][0];
         const std::uint32_t a = op.in[0], b = op.in_count > 1 ? op.in[1] : a, c = op.in_count > 2 ? op.in[2] : a;
-        const auto run = [&](auto f) {
+        const auto run = [&](auto f) __attribute__((always_inline)) {
           for_points(out, count, read[a][0], uniform[a], read[b][0], uniform[b], read[c][0], uniform[c], f);
         };
         switch (op.operation) {
@@ -594,6 +665,9 @@ struct LookEvaluator::State {
           case kMaximum: run([](float x, float y, float) { return max_of(x, y); }); break;
           case kLessThan: run([](float x, float y, float) { return x < y ? 1.0f : 0.0f; }); break;
           case kGreaterThan: run([](float x, float y, float) { return x > y ? 1.0f : 0.0f; }); break;
+          case kPower: run([](float x, float y, float) { return power(x, y); }); break;
+          case kSqrt: run([](float x, float, float) { return safe_sqrt(x); }); break;
+          case kExponent: run([](float x, float, float) { return std::exp(x); }); break;
           default: {
             const int operation = op.operation;
             run([operation](float x, float y, float z) { return math(operation, x, y, z); });
@@ -654,19 +728,26 @@ struct LookEvaluator::State {
           s.scale = read[scale][0][0];
           s.detail = read[detail][0][0];
           s.roughness = read[roughness][0][0];
+          s.finest_length = finest_length;
           NoiseTextureSettings& kept = noise_settings[index];
-          if (!noise[index] || kept.scale != s.scale || kept.detail != s.detail || kept.roughness != s.roughness) {
+          if (!noise[index] || kept.scale != s.scale || kept.detail != s.detail || kept.roughness != s.roughness ||
+              kept.finest_length != s.finest_length) {
             noise[index] = std::make_unique<NoiseTexture>(s);
             kept = s;
           }
           NoiseTexture& texture = *noise[index];
-          for (std::size_t i = 0; i < count; ++i) out[i] = static_cast<float>(texture.fac({at(v, 0, i), at(v, 1, i), at(v, 2, i)}));
+          if (uniform[v]) {
+            std::fill(out, out + count, static_cast<float>(texture.fac({read[v][0][0], read[v][1][0], read[v][2][0]})));
+          } else {
+            texture.fac(read[v][0], read[v][1], read[v][2], out, count);
+          }
         } else {
           for (std::size_t i = 0; i < count; ++i) {
             NoiseTextureSettings s;
             s.scale = at(scale, 0, i);
             s.detail = at(detail, 0, i);
             s.roughness = at(roughness, 0, i);
+            s.finest_length = finest_length;
             out[i] = static_cast<float>(noise_texture_fac({at(v, 0, i), at(v, 1, i), at(v, 2, i)}, s));
           }
         }
@@ -700,7 +781,30 @@ struct LookEvaluator::State {
   }
 };
 
+std::vector<LookProgramBuild> look_program_builds() {
+  std::vector<LookProgramBuild> builds;
+#if defined(CORRODE_AVX2_BUILDS)
+  if (kHasAvx512f) builds.push_back(LookProgramBuild::Avx512f);
+  if (kHasAvx2) builds.push_back(LookProgramBuild::Avx2);
+#endif
+  builds.push_back(LookProgramBuild::Baseline);
+  return builds;
+}
+
 LookEvaluator::LookEvaluator(const LookGraph& graph) : state_(std::make_unique<State>(graph)) {}
+
+void LookEvaluator::set_finest_length(double metres) {
+  if (!(metres >= 0) || !std::isfinite(metres))
+    throw InvalidInput("look graph: the finest length must be a length >= 0 in metres, got " + std::to_string(metres));
+  state_->finest_length = metres;
+}
+
+void LookEvaluator::use_build(LookProgramBuild build) {
+  const std::vector<LookProgramBuild> builds = look_program_builds();
+  if (std::find(builds.begin(), builds.end(), build) == builds.end())
+    throw InvalidInput("look graph: this CPU does not run that build of the program");
+  state_->build = build;
+}
 LookEvaluator::~LookEvaluator() = default;
 
 void LookEvaluator::set_varying(std::size_t input, const float* x, const float* y, const float* z) {

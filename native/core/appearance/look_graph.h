@@ -19,7 +19,9 @@
 //
 // Evaluation runs over batches of points (texels of a row, vertices), a chunk of them at a
 // time, each node over the whole chunk; values the same for every point (the settings) are
-// computed once.
+// computed once. A node's planes are reused once nothing reads them again; the loops are built
+// for AVX-512F, AVX2 and the baseline with the same bits; the Noise Textures take 16 points at
+// once (noise_lanes.h).
 #pragma once
 
 #include <array>
@@ -85,6 +87,12 @@ class LookGraph {
   std::vector<std::uint32_t> input_slots_, output_slots_;
 };
 
+// The instruction sets the program's loops are built for, widest first. Each gives the same
+// bits (the same float operations in the same order, no FMA contraction).
+enum class LookProgramBuild : std::uint8_t { Avx512f, Avx2, Baseline };
+// The builds this CPU runs, widest first; an evaluator uses the first unless told otherwise.
+std::vector<LookProgramBuild> look_program_builds();
+
 // Evaluates a LookGraph over batches of points. One per thread; not shared.
 class LookEvaluator {
  public:
@@ -99,6 +107,14 @@ class LookEvaluator {
   void set_uniform(std::size_t input, float x, float y = 0, float z = 0);
   // Where an output goes (planes of at least `count` floats of the run). Unbound outputs are skipped.
   void bind_output(std::size_t output, float* x, float* y = nullptr, float* z = nullptr);
+
+  // The noises leave out octaves finer than `metres` (in the Position's units; 0, the default,
+  // draws all as the material does): a map of texels that size cannot hold them
+  // (NoiseTextureSettings::finest_length).
+  void set_finest_length(double metres);
+
+  // Runs the program's loops in `build` (one of look_program_builds(); tests compare them).
+  void use_build(LookProgramBuild build);
 
   // Evaluates `count` points: input point i is element i of each varying input, and output
   // point i lands at element i of each bound output.

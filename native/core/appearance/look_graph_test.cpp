@@ -4,9 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <string>
 #include <vector>
 
+#include "core/appearance/rust_look.h"
 #include "core/util/errors.h"
 
 namespace corrode {
@@ -201,6 +203,65 @@ TEST(LookGraph, RefusesWhatItCannotEvaluateExactly) {
                      R"({"from": "in", "output": "Position", "to": "n", "input": "Vector"},
                         {"from": "n", "output": "Fac", "to": "out", "input": "Out"})"),
           "Distortion");
+}
+
+// The look itself, on varying state (rust and bare steel, holes, pits, every lane of the noise
+// at coarse and fine octaves), gives the same bits in every build of the program the CPU runs,
+// and chunk by chunk as in one run (the planes it reuses hold nothing over).
+TEST(LookGraph, TheLookGivesTheSameBitsInEveryBuild) {
+  const LookGraph& graph = rust_look_graph();
+  constexpr std::size_t n = 3000;
+  std::vector<float> px(n), py(n), pz(n), front(n), thickness(n), loss(n), through(n), pit(n), onset(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const float t = static_cast<float>(i);
+    px[i] = -0.2f + 2.5e-4f * t, py[i] = 0.05f + 1e-5f * t, pz[i] = 0.3f * std::sin(t);
+    front[i] = -0.03f + 2e-5f * t;
+    thickness[i] = 1e-6f * static_cast<float>(i % 900);
+    loss[i] = 0.5f * thickness[i];
+    through[i] = static_cast<float>(i % 97) / 96.0f;
+    pit[i] = static_cast<float>(i % 13) / 12.0f;
+    onset[i] = static_cast<float>(i % 7) * 0.1f;
+  }
+  const auto evaluate = [&](LookProgramBuild build, std::size_t step) {
+    LookEvaluator evaluator(graph);
+    evaluator.use_build(build);
+    evaluator.set_uniform(graph.input("Time"), 0.7f);
+    std::vector<float> out(graph.outputs().size() * 3 * n);
+    for (std::size_t begin = 0; begin < n; begin += step) {
+      const std::size_t count = std::min(step, n - begin);
+      evaluator.set_varying(graph.input("Position"), &px[begin], &py[begin], &pz[begin]);
+      evaluator.set_varying(graph.input("Front"), &front[begin]);
+      evaluator.set_varying(graph.input("Thickness"), &thickness[begin]);
+      evaluator.set_varying(graph.input("Loss"), &loss[begin]);
+      evaluator.set_varying(graph.input("Through"), &through[begin]);
+      evaluator.set_varying(graph.input("Pit"), &pit[begin]);
+      evaluator.set_varying(graph.input("Onset"), &onset[begin]);
+      for (std::size_t o = 0; o < graph.outputs().size(); ++o) {
+        float* x = &out[(3 * o) * n + begin];
+        if (graph.outputs()[o].kind == LookValueKind::Vector) {
+          evaluator.bind_output(o, x, x + n, x + 2 * n);
+        } else {
+          evaluator.bind_output(o, x);
+        }
+      }
+      evaluator.run(count);
+    }
+    return out;
+  };
+  const std::vector<LookProgramBuild> builds = look_program_builds();
+  ASSERT_EQ(builds.back(), LookProgramBuild::Baseline);
+  const std::vector<float> reference = evaluate(LookProgramBuild::Baseline, n);
+  std::size_t varied = 0;
+  for (std::size_t i = 1; i < n; ++i) varied += reference[i] != reference[0];
+  EXPECT_GT(varied, n / 2);  // the colour's red varies over the points
+  for (const LookProgramBuild build : builds)
+    for (const std::size_t step : {n, std::size_t{37}}) {
+      const std::vector<float> out = evaluate(build, step);
+      for (std::size_t i = 0; i < out.size(); ++i)
+        ASSERT_EQ(std::memcmp(&out[i], &reference[i], sizeof(float)), 0)
+            << "build " << static_cast<int>(build) << ", step " << step << ", value " << i << ": " << out[i] << " vs "
+            << reference[i];
+    }
 }
 
 }  // namespace

@@ -1,10 +1,15 @@
 #include "core/bake/pbr_texels.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
+
+#include <tbb/enumerable_thread_specific.h>
 
 #include "core/appearance/front_distance.h"
 #include "core/appearance/rust_look.h"
@@ -15,6 +20,34 @@
 namespace corrode {
 
 namespace {
+
+// The length of a texel on the surface, in metres: each triangle's texel footprint
+// (|dP/du x dP/dv| / texels per unit area), the median over the map's area. The look's noises
+// leave out what is finer than this (LookEvaluator::set_finest_length): the map cannot hold it.
+double texel_length(const SurfaceMesh& mesh, const TexelGeometry& geometry, int width, int height, double metres_per_unit) {
+  std::vector<std::pair<double, double>> lengths;  // (texel length, the triangle's texels)
+  lengths.reserve(mesh.triangle_count());
+  double total = 0;
+  for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
+    const SurfaceDerivatives d = geometry.derivatives(static_cast<std::int32_t>(t));
+    const double per_unit = length(cross(d.dpdu, d.dpdv));  // object area per unit of UV area
+    const Vec3 e1 = mesh.position(mesh.triangle(t)[1]) - mesh.position(mesh.triangle(t)[0]);
+    const Vec3 e2 = mesh.position(mesh.triangle(t)[2]) - mesh.position(mesh.triangle(t)[0]);
+    const double area = 0.5 * length(cross(e1, e2));
+    if (!(per_unit > 0) || !(area > 0) || !std::isfinite(per_unit)) continue;
+    const double texels = area / per_unit * width * height;
+    lengths.emplace_back(std::sqrt(per_unit / (static_cast<double>(width) * height)) * metres_per_unit, texels);
+    total += texels;
+  }
+  if (lengths.empty() || !(total > 0)) return 0;
+  std::sort(lengths.begin(), lengths.end());
+  double seen = 0;
+  for (const auto& [length, texels] : lengths) {
+    seen += texels;
+    if (seen >= 0.5 * total) return length;
+  }
+  return lengths.back().first;
+}
 
 // Where one state layer comes from: a per-vertex field, a per-texel map, or nothing.
 struct Source {
@@ -147,11 +180,24 @@ PbrTexels evaluate_pbr_texels(const SurfaceMesh& mesh, const TexelCoverage& cove
     double height_min = std::numeric_limits<double>::infinity(), height_max = -std::numeric_limits<double>::infinity();
   };
   std::vector<RowTotals> row_totals(static_cast<std::size_t>(h));
+  const double finest_length = texel_length(mesh, geometry, w, h, look.metres_per_unit);
+  tbb::enumerable_thread_specific<std::unique_ptr<LookEvaluator>> evaluators;
+  struct RowScratch {
+    std::vector<int> columns;
+    std::array<std::vector<float>, 3> position, color;
+    std::array<std::vector<float>, kSlots> value;
+    std::vector<float> age, roughness, metallic, height, alpha, rust;
+  };
+  tbb::enumerable_thread_specific<RowScratch> scratches;
 
   parallel_for_reporting(static_cast<std::size_t>(h), progress, [&](std::size_t row) {
     const int y = static_cast<int>(row);
     const std::size_t base = static_cast<std::size_t>(y) * w;
-    std::vector<int> columns;  // covered texels of the row
+    // The row's working arrays, kept by the thread from row to row: made anew, each row's
+    // would be fresh pages from the kernel.
+    RowScratch& scratch = scratches.local();
+    std::vector<int>& columns = scratch.columns;  // covered texels of the row
+    columns.clear();
     for (int x = 0; x < w; ++x) {
       const std::size_t i = base + x;
       if (coverage.triangle[i] >= 0) {
@@ -165,16 +211,18 @@ PbrTexels evaluate_pbr_texels(const SurfaceMesh& mesh, const TexelCoverage& cove
     }
     const std::size_t m = columns.size();
     if (m == 0) return;
-    std::array<std::vector<float>, 3> position;
+    std::array<std::vector<float>, 3>& position = scratch.position;
     for (auto& p : position) p.resize(m);
-    std::array<std::vector<float>, kSlots> value;
+    std::array<std::vector<float>, kSlots>& value = scratch.value;
+    for (auto& v : value) v.clear();
     for (std::size_t s = 0; s < kSlots; ++s)
       if (source[s].present() || (s == kFront && !texel_samplers.empty())) value[s].resize(m);
     const bool texel_color = !source[kColorR].present(), texel_thickness = !source[kThickness].present();
     if (texel_color)
       for (int c = 0; c < 3; ++c) value[kColorR + c].resize(m);
     if (texel_thickness) value[kThickness].resize(m);
-    std::vector<float> age(m, -1.f);
+    std::vector<float>& age = scratch.age;
+    age.assign(m, -1.f);
     for (std::size_t k = 0; k < m; ++k) {
       const int x = columns[k];
       const std::size_t i = base + x;
@@ -236,20 +284,29 @@ PbrTexels evaluate_pbr_texels(const SurfaceMesh& mesh, const TexelCoverage& cove
       std::fill(value[kColorB].begin(), value[kColorB].end(), static_cast<float>(c.b));
     }
 
-    LookEvaluator evaluator(graph);
-    apply_look_settings(evaluator, graph, look);
-    evaluator.set_uniform(graph.input("Time"), 1e30f);  // the end state
-    // A per-texel field is its own edge (a little raggedness at most); a per-vertex hole share is
-    // made ragged by noise.
-    evaluator.set_uniform(graph.input("Through Noise"), through_from_texels ? 0.05f : 0.3f);
+    // One evaluator a thread, its settings written once: each made anew would clear its planes
+    // (fresh pages) and its noise caches for every row.
+    std::unique_ptr<LookEvaluator>& kept = evaluators.local();
+    if (!kept) {
+      kept = std::make_unique<LookEvaluator>(graph);
+      apply_look_settings(*kept, graph, look);
+      kept->set_finest_length(finest_length);
+      kept->set_uniform(graph.input("Time"), 1e30f);  // the end state
+      // A per-texel field is its own edge (a little raggedness at most); a per-vertex hole share
+      // is made ragged by noise.
+      kept->set_uniform(graph.input("Through Noise"), through_from_texels ? 0.05f : 0.3f);
+    }
+    LookEvaluator& evaluator = *kept;
     evaluator.set_varying(position_input, position[0].data(), position[1].data(), position[2].data());
     if (!value[kColorR].empty())
       evaluator.set_varying(slot_input[kColorR], value[kColorR].data(), value[kColorG].data(), value[kColorB].data());
     for (std::size_t s = kFront; s < kSlots; ++s)
       if (!value[s].empty()) evaluator.set_varying(slot_input[s], value[s].data());
-    std::array<std::vector<float>, 3> color;
+    std::array<std::vector<float>, 3>& color = scratch.color;
     for (auto& c : color) c.resize(m);
-    std::vector<float> roughness(m), metallic(m), height(m), alpha(m), rust(m);
+    std::vector<float>&roughness = scratch.roughness, &metallic = scratch.metallic, &height = scratch.height,
+                       &alpha = scratch.alpha, &rust = scratch.rust;
+    for (std::vector<float>* plane : {&roughness, &metallic, &height, &alpha, &rust}) plane->resize(m);
     evaluator.bind_output(out_color, color[0].data(), color[1].data(), color[2].data());
     evaluator.bind_output(out_roughness, roughness.data());
     evaluator.bind_output(out_metallic, metallic.data());

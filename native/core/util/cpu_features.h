@@ -1,7 +1,7 @@
 // What the running CPU offers, for the few loops built a second time for AVX2 (salt, the cone's
-// directions, the corner angles of vertex normals and the one-ring's corner terms). Each such
-// build does the same operations in the same order as the baseline one (no FMA: the target adds
-// none), so which one runs changes no bit.
+// directions, the corner angles of vertex normals, the one-ring's corner terms) and AVX-512F
+// (the Noise Texture's lanes). Each such build does the same operations in the same order as the
+// baseline one (no FMA contraction), so which one runs changes no bit.
 #pragma once
 
 // Where the compiler can build functions for AVX2 beside the baseline (x86-64, GCC or Clang).
@@ -14,6 +14,8 @@ namespace corrode {
 #if defined(CORRODE_AVX2_BUILDS)
 // __builtin_cpu_init() first: this runs during static initialisation, possibly before libgcc's.
 inline const bool kHasAvx2 = (__builtin_cpu_init(), __builtin_cpu_supports("avx2"));
+// The Noise Texture's lanes (core/appearance/noise_lanes.h) have an AVX-512F build too.
+inline const bool kHasAvx512f = (__builtin_cpu_init(), __builtin_cpu_supports("avx512f"));
 #endif
 
 }  // namespace corrode
