@@ -128,6 +128,8 @@ AtmosphericResult simulate_atmospheric(const SurfaceMesh& mesh, std::span<const 
     texel_front = texel_front_distance(mesh, surface, rusted);
     front_span.report(1.0);
   }
+  // Where the metal goes on across a seam, for the scraps the holes leave (through_map.h).
+  const std::vector<std::uint32_t> seam_texels = surface.seam_image_indices();
   // What only the walk needed goes before the maps come, and the maps come in two rounds, the
   // walk's per-texel doubles freed in between, so the run's peak stays near that of the maps.
   surface.release_walk_structures();
@@ -185,11 +187,9 @@ AtmosphericResult simulate_atmospheric(const SurfaceMesh& mesh, std::span<const 
   release_storage(texel_front);
   // Holes where the metal is gone over a patch, not at single texels (through_map.h).
   {
-    std::vector<float> thinned = std::move(maps.channels[kThrough]);
-    maps.channels[kThrough] = maps.channels[kHole];
     const double texel_size = std::sqrt(surface.total_area() / static_cast<double>(std::max<std::size_t>(count, 1)));
-    through_field(maps.channels[kThrough], thinned, maps.channels[kCoverage], maps.width, maps.height,
-                  kHoleSmoothing / texel_size, texel_size * texel_size);
+    through_field(maps.channels[kThrough], maps.channels[kHole], maps.channels[kCoverage], maps.width, maps.height,
+                  kHoleSmoothing / texel_size, texel_size * texel_size, seam_texels);
   }
   out_span.report(0.5);
 

@@ -366,6 +366,12 @@ std::span<const std::uint32_t> TexelSurface::seam_neighbours(std::size_t texel) 
   return {seam_index_.data() + seam_start_[r], seam_index_.data() + seam_start_[r + 1]};
 }
 
+std::vector<std::uint32_t> TexelSurface::seam_image_indices() const {
+  std::vector<std::uint32_t> images(seam_texels_.size());
+  for (std::size_t r = 0; r < seam_texels_.size(); ++r) images[r] = static_cast<std::uint32_t>(image_index_[seam_texels_[r]]);
+  return images;
+}
+
 void TexelSurface::release_walk_structures() {
   // Swapped with an empty one to free the storage (= {} would only clear it).
   release_storage(links_);

@@ -92,6 +92,8 @@ class TexelSurface {
   std::int64_t adopted(std::size_t t) const { return adopted_[t]; }
 
   std::size_t seam_links() const { return seam_links_; }
+  // Image indices of the texels with links across a seam, ascending (gone with the links).
+  std::vector<std::uint32_t> seam_image_indices() const;
   // Texel centres that fell in more than one triangle's UVs (overlapping islands: each texel
   // keeps the lowest triangle; the area of the others is lost to the map, so warn the user).
   std::size_t overlapping_texels() const { return overlapping_texels_; }
