@@ -503,7 +503,7 @@ struct LookEvaluator::State {
     uniform.assign(slots.size(), 0);
     // Constants and group inputs hold one value (element 0; a varying input is read in place).
     // An operation's outputs take planes from a pool when written and give them back after their
-    // last reader, so the planes a chunk keeps live stay in the L1 cache.
+    // last reader, so the planes a chunk keeps live stay in the caches.
     constexpr std::size_t kNever = static_cast<std::size_t>(-1);
     std::vector<std::size_t> last_read(slots.size(), kNever), written_by(slots.size(), kNever);
     for (std::size_t k = 0; k < operations.size(); ++k) {
