@@ -119,15 +119,17 @@ void visit_cell(std::int32_t X, std::int32_t Y, std::int32_t Z, NoiseTexture::La
 }  // namespace
 
 NoiseTexture::NoiseTexture(const NoiseTextureSettings& settings) : settings_(settings), lanes_(select_noise_lanes()) {
-  band_.fill(1.0f);
+  // Each octave's weight under the band limit (1: drawn in full).
+  std::array<float, 17> band;
+  band.fill(1.0f);
   if (settings.finest_length > 0 && std::isfinite(settings.finest_length) && settings.scale > 0) {
     for (int i = 0; i < 17; ++i) {
       const double cell = 1.0 / (settings.scale * std::ldexp(1.0, i));
-      band_[i] = static_cast<float>(std::clamp(std::log2(cell / settings.finest_length), 0.0, 1.0));
+      band[i] = static_cast<float>(std::clamp(std::log2(cell / settings.finest_length), 0.0, 1.0));
     }
   }
-  // The octaves as fac() below walks them, in float; an octave's amplitude carries its weight
-  // under the band limit (amplitude x 1 where it is drawn in full).
+  // The octaves fac() walks, in float, clamped like the node (fmin/fmax also turn a NaN into the
+  // lower bound); an octave's amplitude carries its weight under the band limit.
   plan_.scale = static_cast<float>(settings.scale);
   const float detail = std::fmin(std::fmax(static_cast<float>(settings.detail), 0.0f), 15.0f);
   const float roughness = std::fmin(std::fmax(static_cast<float>(settings.roughness), 0.0f), 1.0f);
@@ -135,13 +137,13 @@ NoiseTexture::NoiseTexture(const NoiseTextureSettings& settings) : settings_(set
   float frequency = 1.0f, amplitude = 1.0f, max_amplitude = 0.0f;
   for (int i = 0; i <= plan_.octaves; ++i) {
     plan_.frequency[i] = frequency;
-    plan_.amplitude[i] = amplitude * band_[i];
+    plan_.amplitude[i] = amplitude * band[i];
     max_amplitude += amplitude;
     amplitude *= roughness;
     frequency *= 2.0f;
   }
   plan_.frequency[plan_.octaves + 1] = frequency;
-  plan_.amplitude[plan_.octaves + 1] = amplitude * band_[plan_.octaves + 1];
+  plan_.amplitude[plan_.octaves + 1] = amplitude * band[plan_.octaves + 1];
   plan_.max_amplitude = max_amplitude;
   plan_.remainder = detail - std::floor(detail);
   plan_.max_amplitude_fraction = max_amplitude + amplitude;
@@ -171,36 +173,27 @@ void NoiseTexture::fac(const float* x, const float* y, const float* z, float* ou
 }
 
 double NoiseTexture::fac(const Vec3& position) {
-  const NoiseTextureSettings& settings = settings_;
-  const float scale = static_cast<float>(settings.scale);
-  // Clamped like the node (fmin/fmax also turn a NaN into the lower bound).
-  const float detail = std::fmin(std::fmax(static_cast<float>(settings.detail), 0.0f), 15.0f);
-  const float roughness = std::fmin(std::fmax(static_cast<float>(settings.roughness), 0.0f), 1.0f);
-  // The node scales the incoming vector in float before anything else.
-  const float px = static_cast<float>(position.x) * scale;
-  const float py = static_cast<float>(position.y) * scale;
-  const float pz = static_cast<float>(position.z) * scale;
-
-  float frequency = 1.0f, amplitude = 1.0f, max_amplitude = 0.0f, sum = 0.0f;
-  const int octaves = static_cast<int>(detail);
-  for (int i = 0; i <= octaves; ++i) {
-    const float drawn = amplitude * band_[i];  // 0: left out, its mean
-    if (drawn != 0.0f)
-      sum += drawn * signed_noise(frequency * px, frequency * py, frequency * pz, settings.wrap_coordinates, cells_[i]);
-    max_amplitude += amplitude;
-    amplitude *= roughness;
-    frequency *= 2.0f;
+  // The octaves of plan_ (made in the constructor, shared with the lanes); the node scales the
+  // incoming vector in float before anything else.
+  const NoiseLanesPlan& plan = plan_;
+  const bool wrap = settings_.wrap_coordinates;
+  const float px = static_cast<float>(position.x) * plan.scale;
+  const float py = static_cast<float>(position.y) * plan.scale;
+  const float pz = static_cast<float>(position.z) * plan.scale;
+  float sum = 0.0f;
+  for (int i = 0; i <= plan.octaves; ++i) {
+    const float f = plan.frequency[i];
+    if (plan.amplitude[i] != 0.0f)  // 0: left out by the band limit (its mean) or roughness 0
+      sum += plan.amplitude[i] * signed_noise(f * px, f * py, f * pz, wrap, cells_[i]);
   }
-  const float fac = 0.5f * sum / max_amplitude + 0.5f;
-  const float remainder = detail - std::floor(detail);
-  if (remainder == 0.0f) return fac;
+  const float fac = 0.5f * sum / plan.max_amplitude + 0.5f;
+  if (plan.remainder == 0.0f) return fac;
   // Fractional detail: blend towards the normalized sum with one more octave.
-  const float drawn = amplitude * band_[octaves + 1];
-  const float sum2 = drawn == 0.0f ? sum
-                                   : sum + drawn * signed_noise(frequency * px, frequency * py, frequency * pz,
-                                                                settings.wrap_coordinates, cells_[octaves + 1]);
-  const float fac2 = 0.5f * sum2 / (max_amplitude + amplitude) + 0.5f;
-  return fac + remainder * (fac2 - fac);
+  const int i = plan.octaves + 1;
+  const float f = plan.frequency[i];
+  const float sum2 = plan.amplitude[i] == 0.0f ? sum : sum + plan.amplitude[i] * signed_noise(f * px, f * py, f * pz, wrap, cells_[i]);
+  const float fac2 = 0.5f * sum2 / plan.max_amplitude_fraction + 0.5f;
+  return fac + plan.remainder * (fac2 - fac);
 }
 
 double noise_texture_fac(const Vec3& position, const NoiseTextureSettings& settings) {

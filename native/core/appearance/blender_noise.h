@@ -60,7 +60,6 @@ class NoiseTexture {
 
  private:
   NoiseTextureSettings settings_;
-  std::array<float, 17> band_{};  // each octave's weight under the band limit (1: drawn in full)
   std::array<LatticeCell, 17> cells_{};  // octaves 0..15 and the fractional one
   NoiseLanesPlan plan_;
   NoiseLanesKernel lanes_;

@@ -792,6 +792,7 @@ std::vector<LookProgramBuild> look_program_builds() {
 }
 
 LookEvaluator::LookEvaluator(const LookGraph& graph) : state_(std::make_unique<State>(graph)) {}
+LookEvaluator::~LookEvaluator() = default;
 
 void LookEvaluator::set_finest_length(double metres) {
   if (!(metres >= 0) || !std::isfinite(metres))
@@ -805,7 +806,6 @@ void LookEvaluator::use_build(LookProgramBuild build) {
     throw InvalidInput("look graph: this CPU does not run that build of the program");
   state_->build = build;
 }
-LookEvaluator::~LookEvaluator() = default;
 
 void LookEvaluator::set_varying(std::size_t input, const float* x, const float* y, const float* z) {
   State::Input& in = state_->inputs.at(input);

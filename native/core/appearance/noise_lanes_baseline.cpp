@@ -1,5 +1,6 @@
 // The 16-lane Noise Texture built for the baseline instruction set, and the choice of build.
 #include "core/appearance/noise_lanes.h"
+#include "core/math/perlin_gradient.h"
 
 #include "core/util/cpu_features.h"
 
@@ -19,9 +20,12 @@ int noise_lanes_builds(NoiseLanesBuild (&builds)[3]) {
 }
 
 NoiseLanesKernel select_noise_lanes() {
-  NoiseLanesBuild builds[3];
-  noise_lanes_builds(builds);
-  return builds[0].kernel;
+  static const NoiseLanesKernel widest = [] {  // once: every NoiseTexture asks
+    NoiseLanesBuild builds[3];
+    noise_lanes_builds(builds);
+    return builds[0].kernel;
+  }();
+  return widest;
 }
 
 }  // namespace corrode

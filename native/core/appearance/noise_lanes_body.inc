@@ -1,6 +1,6 @@
 // The body of the 16-lane Noise Texture (noise_lanes.h), included once per instruction set by
-// noise_lanes_{baseline,avx2,avx512}.cpp with NOISE_LANES_NAMESPACE defined. Only builtins and
-// GCC vector types here: nothing with external linkage but fac16.
+// noise_lanes_{baseline,avx2,avx512}.cpp with NOISE_LANES_NAMESPACE defined. Only builtins, GCC
+// vector types and the gradient table (data) here: nothing with external linkage but fac16.
 //
 // Follows Cycles kernel/svm/noise.h (lookup3 hash of each lattice corner, the 12-direction
 // gradients picked as grad3() does, quintic fade, noise_scale3) and fractal_noise.h, in float,
@@ -88,13 +88,8 @@ inline std::uint32_t hash1(std::uint32_t x, std::uint32_t y, std::uint32_t z) {
       const std::uint32_t ux = static_cast<std::uint32_t>(X[0]), uy = static_cast<std::uint32_t>(Y[0]),
                           uz = static_cast<std::uint32_t>(Z[0]);
       for (std::uint32_t c = 0; c < 8; ++c) {
-        const std::uint32_t h = hash1(ux + (c & 1u), uy + ((c >> 1) & 1u), uz + (c >> 2)) & 15u;
-        // The table of core/math/perlin_gradient.h, written out by grad3()'s rule.
-        const float su = (h & 1u) ? -1.0f : 1.0f, sv = (h & 2u) ? -1.0f : 1.0f;
-        float gx = 0, gy = 0, gz = 0;
-        if (h < 8) gx = su; else gy = su;
-        if (h < 4) gy = sv; else if (h == 12 || h == 14) gx = sv; else gz = sv;
-        cache.gx[c] = gx, cache.gy[c] = gy, cache.gz[c] = gz;
+        const PerlinGradient& d = kPerlinGradients[hash1(ux + (c & 1u), uy + ((c >> 1) & 1u), uz + (c >> 2)) & 15u];
+        cache.gx[c] = d.x, cache.gy[c] = d.y, cache.gz[c] = d.z;
       }
       cache.x = X[0], cache.y = Y[0], cache.z = Z[0];
       cache.valid = true;

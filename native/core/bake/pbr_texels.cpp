@@ -31,9 +31,7 @@ double texel_length(const SurfaceMesh& mesh, const TexelGeometry& geometry, int 
   for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
     const SurfaceDerivatives d = geometry.derivatives(static_cast<std::int32_t>(t));
     const double per_unit = length(cross(d.dpdu, d.dpdv));  // object area per unit of UV area
-    const Vec3 e1 = mesh.position(mesh.triangle(t)[1]) - mesh.position(mesh.triangle(t)[0]);
-    const Vec3 e2 = mesh.position(mesh.triangle(t)[2]) - mesh.position(mesh.triangle(t)[0]);
-    const double area = 0.5 * length(cross(e1, e2));
+    const double area = mesh.triangle_area(t);
     if (!(per_unit > 0) || !(area > 0) || !std::isfinite(per_unit)) continue;
     const double texels = area / per_unit * width * height;
     lengths.emplace_back(std::sqrt(per_unit / (static_cast<double>(width) * height)) * metres_per_unit, texels);

@@ -17,6 +17,12 @@ std::vector<float> gaussian(double sigma) {
   return w;
 }
 
+// The share a texel on the surface shows: its holes' share, raised to kThinnedShare x the metal
+// thinned round them (loss / thickness).
+inline float through_share(float holes, float thinned) {
+  return std::max(std::clamp(holes, 0.0f, 1.0f), kThinnedShare * std::clamp(thinned, 0.0f, 1.0f));
+}
+
 // The walk's hole indicator (hole x coverage) smoothed along x into `along_x`, then along y
 // into `through`, divided by the coverage smoothed the same way (the taps off the surface left
 // out) and raised to kThinnedShare x thinned, which `through` holds until its texel is written.
@@ -60,8 +66,7 @@ void smooth_holes(std::vector<float>& through, const std::vector<float>& hole, c
         total += kernel[k + radius] * weight_x[j];
       }
       const std::size_t i = at(x, y);
-      const float smoothed = coverage[i] > 0 && total > 1e-12f ? std::clamp(sum / total, 0.0f, 1.0f) : 0.0f;
-      through[i] = coverage[i] > 0 ? std::max(smoothed, kThinnedShare * std::clamp(through[i], 0.0f, 1.0f)) : 0.0f;
+      through[i] = coverage[i] > 0 ? through_share(total > 1e-12f ? sum / total : 0.0f, through[i]) : 0.0f;
     }
   });
 }
@@ -125,7 +130,7 @@ void through_field(std::vector<float>& through, const std::vector<float>& hole, 
     smooth_holes(through, hole, coverage, width, height, gaussian(sigma_texels));
   } else {  // texels larger than the smoothing: the indicator as it is
     for (std::size_t i = 0; i < n; ++i)
-      through[i] = coverage[i] > 0 ? std::max(std::clamp(hole[i], 0.0f, 1.0f), kThinnedShare * std::clamp(through[i], 0.0f, 1.0f)) : 0.0f;
+      through[i] = coverage[i] > 0 ? through_share(hole[i], through[i]) : 0.0f;
   }
   drop_loose_scraps(through, coverage, width, height,
                     static_cast<std::size_t>(kLooseScrap / std::max(texel_area, 1e-18)), seam_texels);
